@@ -1,0 +1,41 @@
+# vlncl: one command for the main job, one for the tests. Each bootstraps what it needs:
+# system GL libraries (apt-get), a virtual environment, and the package with pinned dependencies.
+PYTHON ?= python3
+VENV   ?= .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+WORKDIR ?= vlncl-work
+
+.PHONY: setup sysdeps demo test test-osmesa test-egl bench clean
+
+setup: sysdeps $(STAMP)
+
+sysdeps:
+	@bash scripts/install-system-deps.sh
+
+$(STAMP): pyproject.toml constraints.txt
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install -q --upgrade pip
+	$(BIN)/pip install -q -c constraints.txt -e '.[test]'
+	@touch $(STAMP)
+
+# The main job (for now): build the default scene set and draw one of its houses.
+demo: setup
+	$(BIN)/vlncl build-scenes --set default --workdir $(WORKDIR) --workers 2
+	$(BIN)/vlncl show-scene --scenes $(WORKDIR)/scenes/default-v1-seed0 --scene house00 --out $(WORKDIR)/house00_map.png
+	MUJOCO_GL=osmesa $(BIN)/vlncl render-panorama --scenes $(WORKDIR)/scenes/default-v1-seed0 --scene house00 --out $(WORKDIR)/house00_pano.png
+
+# The whole suite under OSMesa, then the rendering tests again under EGL.
+test: setup test-osmesa test-egl
+
+test-osmesa:
+	MUJOCO_GL=osmesa $(BIN)/pytest -q
+
+test-egl:
+	MUJOCO_GL=egl $(BIN)/pytest -q -m render
+
+bench: setup
+	$(BIN)/python bench/bench_scenes.py --workdir $(WORKDIR)
+
+clean:
+	rm -rf $(VENV) $(WORKDIR)

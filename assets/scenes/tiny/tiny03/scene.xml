@@ -1,0 +1,217 @@
+<mujoco model="tiny03">
+  <compiler meshdir="meshes" texturedir="textures" angle="degree"/>
+  <visual>
+    <global offwidth="1024" offheight="1024" fovy="60"/>
+    <quality offsamples="0"/>
+    <headlight ambient="0.45 0.45 0.45" diffuse="0.38 0.38 0.38" specular="0.05 0.05 0.05"/>
+    <map znear="0.002" zfar="10"/>
+  </visual>
+  <statistic center="3.925 3.85 1.425" extent="5.498"/>
+  <default>
+    <geom type="mesh" contype="0" conaffinity="0"/>
+    <mesh inertia="shell"/>
+  </default>
+  <asset>
+    <texture name="tex_floor_r0" type="2d" file="floor_r0.png"/>
+    <texture name="tex_floor_r1" type="2d" file="floor_r1.png"/>
+    <texture name="tex_floor_r2" type="2d" file="floor_r2.png"/>
+    <texture name="tex_floor_r3" type="2d" file="floor_r3.png"/>
+    <texture name="tex_floor_r4" type="2d" file="floor_r4.png"/>
+    <texture name="tex_wall_r3" type="2d" file="wall_r3.png"/>
+    <texture name="tex_wall_r4" type="2d" file="wall_r4.png"/>
+    <material name="mat_floor_r0" texture="tex_floor_r0" rgba="1 1 1 1" specular="0" shininess="0"/>
+    <material name="mat_wall_r0" rgba="0.6061 0.7351 0.8464 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_floor_r1" texture="tex_floor_r1" rgba="1 1 1 1" specular="0.2" shininess="0.3"/>
+    <material name="mat_wall_r1" rgba="0.6764 0.7027 0.8069 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_floor_r2" texture="tex_floor_r2" rgba="1 1 1 1" specular="0.2" shininess="0.3"/>
+    <material name="mat_wall_r2" rgba="0.8302 0.7499 0.6214 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_floor_r3" texture="tex_floor_r3" rgba="1 1 1 1" specular="0.3" shininess="0.5"/>
+    <material name="mat_wall_r3" texture="tex_wall_r3" rgba="1 1 1 1" specular="0.4" shininess="0.6"/>
+    <material name="mat_floor_r4" texture="tex_floor_r4" rgba="1 1 1 1" specular="0.4" shininess="0.6"/>
+    <material name="mat_wall_r4" texture="tex_wall_r4" rgba="1 1 1 1" specular="0.4" shininess="0.6"/>
+    <material name="mat_ceiling" rgba="0.95 0.95 0.94 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_exterior" rgba="0.85 0.84 0.8 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_thresholds" rgba="0.55 0.42 0.3 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_door_frames" rgba="0.96 0.95 0.92 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o0_bed_frame" rgba="0.7 0.55 0.38 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o0_bed_mattress" rgba="0.93 0.93 0.91 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o0_bed_cover" rgba="0.35 0.45 0.35 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o1_nightstand_body" rgba="0.55 0.38 0.24 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o1_nightstand_trim" rgba="0.385 0.266 0.168 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o2_wardrobe_body" rgba="0.82 0.72 0.58 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o2_wardrobe_trim" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o3_rug_rug" rgba="0.62 0.3 0.28 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o3_rug_border" rgba="0.837 0.405 0.378 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o4_bed_frame" rgba="0.55 0.38 0.24 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o4_bed_mattress" rgba="0.93 0.93 0.91 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o4_bed_cover" rgba="0.8 0.62 0.3 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o5_nightstand_body" rgba="0.36 0.24 0.16 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o5_nightstand_trim" rgba="0.252 0.168 0.112 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o6_wardrobe_body" rgba="0.7 0.55 0.38 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o6_wardrobe_trim" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o7_rug_rug" rgba="0.35 0.45 0.35 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o7_rug_border" rgba="0.4725 0.6075 0.4725 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o8_lamp_metal" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o8_lamp_shade" rgba="0.9 0.85 0.8 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o9_sofa_base" rgba="0.35 0.45 0.35 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o9_sofa_feet" rgba="0.08 0.08 0.09 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o9_sofa_cushion" rgba="0.42 0.54 0.42 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o10_coffee_table_top" rgba="0.36 0.24 0.16 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o11_armchair_base" rgba="0.7 0.65 0.55 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o11_armchair_feet" rgba="0.08 0.08 0.09 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o11_armchair_cushion" rgba="0.84 0.78 0.66 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o12_bookshelf_frame" rgba="0.25 0.18 0.14 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o12_bookshelf_book3" rgba="0.2 0.45 0.3 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o12_bookshelf_book0" rgba="0.62 0.15 0.12 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o12_bookshelf_book2" rgba="0.85 0.7 0.25 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o12_bookshelf_book1" rgba="0.15 0.3 0.55 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o13_plant_pot" rgba="0.72 0.38 0.24 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o13_plant_leaves" rgba="0.2 0.45 0.18 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o14_lamp_metal" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o14_lamp_shade" rgba="0.85 0.75 0.55 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o15_fridge_body" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o15_fridge_trim" rgba="0.08 0.08 0.09 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o16_stove_body" rgba="0.93 0.93 0.91 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o16_stove_top" rgba="0.08 0.08 0.09 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o16_stove_burner" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o17_sink_body" rgba="0.7 0.55 0.38 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o17_sink_top" rgba="0.85 0.82 0.78 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o17_sink_basin" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o18_toilet_ceramic" rgba="0.96 0.96 0.96 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o18_toilet_seat" rgba="0.96 0.96 0.96 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o19_sink_body" rgba="0.82 0.72 0.58 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o19_sink_basin" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o19_sink_mirror" rgba="0.75 0.82 0.85 1" specular="0.1" shininess="0.2"/>
+    <mesh name="floor_r0" file="floor_r0.obj"/>
+    <mesh name="wall_r0" file="wall_r0.obj"/>
+    <mesh name="floor_r1" file="floor_r1.obj"/>
+    <mesh name="wall_r1" file="wall_r1.obj"/>
+    <mesh name="floor_r2" file="floor_r2.obj"/>
+    <mesh name="wall_r2" file="wall_r2.obj"/>
+    <mesh name="floor_r3" file="floor_r3.obj"/>
+    <mesh name="wall_r3" file="wall_r3.obj"/>
+    <mesh name="floor_r4" file="floor_r4.obj"/>
+    <mesh name="wall_r4" file="wall_r4.obj"/>
+    <mesh name="ceiling" file="ceiling.obj"/>
+    <mesh name="exterior" file="exterior.obj"/>
+    <mesh name="thresholds" file="thresholds.obj"/>
+    <mesh name="door_frames" file="door_frames.obj"/>
+    <mesh name="o0_bed_frame" file="o0_bed_frame.obj"/>
+    <mesh name="o0_bed_mattress" file="o0_bed_mattress.obj"/>
+    <mesh name="o0_bed_cover" file="o0_bed_cover.obj"/>
+    <mesh name="o1_nightstand_body" file="o1_nightstand_body.obj"/>
+    <mesh name="o1_nightstand_trim" file="o1_nightstand_trim.obj"/>
+    <mesh name="o2_wardrobe_body" file="o2_wardrobe_body.obj"/>
+    <mesh name="o2_wardrobe_trim" file="o2_wardrobe_trim.obj"/>
+    <mesh name="o3_rug_rug" file="o3_rug_rug.obj"/>
+    <mesh name="o3_rug_border" file="o3_rug_border.obj"/>
+    <mesh name="o4_bed_frame" file="o4_bed_frame.obj"/>
+    <mesh name="o4_bed_mattress" file="o4_bed_mattress.obj"/>
+    <mesh name="o4_bed_cover" file="o4_bed_cover.obj"/>
+    <mesh name="o5_nightstand_body" file="o5_nightstand_body.obj"/>
+    <mesh name="o5_nightstand_trim" file="o5_nightstand_trim.obj"/>
+    <mesh name="o6_wardrobe_body" file="o6_wardrobe_body.obj"/>
+    <mesh name="o6_wardrobe_trim" file="o6_wardrobe_trim.obj"/>
+    <mesh name="o7_rug_rug" file="o7_rug_rug.obj"/>
+    <mesh name="o7_rug_border" file="o7_rug_border.obj"/>
+    <mesh name="o8_lamp_metal" file="o8_lamp_metal.obj"/>
+    <mesh name="o8_lamp_shade" file="o8_lamp_shade.obj"/>
+    <mesh name="o9_sofa_base" file="o9_sofa_base.obj"/>
+    <mesh name="o9_sofa_feet" file="o9_sofa_feet.obj"/>
+    <mesh name="o9_sofa_cushion" file="o9_sofa_cushion.obj"/>
+    <mesh name="o10_coffee_table_top" file="o10_coffee_table_top.obj"/>
+    <mesh name="o11_armchair_base" file="o11_armchair_base.obj"/>
+    <mesh name="o11_armchair_feet" file="o11_armchair_feet.obj"/>
+    <mesh name="o11_armchair_cushion" file="o11_armchair_cushion.obj"/>
+    <mesh name="o12_bookshelf_frame" file="o12_bookshelf_frame.obj"/>
+    <mesh name="o12_bookshelf_book3" file="o12_bookshelf_book3.obj"/>
+    <mesh name="o12_bookshelf_book0" file="o12_bookshelf_book0.obj"/>
+    <mesh name="o12_bookshelf_book2" file="o12_bookshelf_book2.obj"/>
+    <mesh name="o12_bookshelf_book1" file="o12_bookshelf_book1.obj"/>
+    <mesh name="o13_plant_pot" file="o13_plant_pot.obj"/>
+    <mesh name="o13_plant_leaves" file="o13_plant_leaves.obj"/>
+    <mesh name="o14_lamp_metal" file="o14_lamp_metal.obj"/>
+    <mesh name="o14_lamp_shade" file="o14_lamp_shade.obj"/>
+    <mesh name="o15_fridge_body" file="o15_fridge_body.obj"/>
+    <mesh name="o15_fridge_trim" file="o15_fridge_trim.obj"/>
+    <mesh name="o16_stove_body" file="o16_stove_body.obj"/>
+    <mesh name="o16_stove_top" file="o16_stove_top.obj"/>
+    <mesh name="o16_stove_burner" file="o16_stove_burner.obj"/>
+    <mesh name="o17_sink_body" file="o17_sink_body.obj"/>
+    <mesh name="o17_sink_top" file="o17_sink_top.obj"/>
+    <mesh name="o17_sink_basin" file="o17_sink_basin.obj"/>
+    <mesh name="o18_toilet_ceramic" file="o18_toilet_ceramic.obj"/>
+    <mesh name="o18_toilet_seat" file="o18_toilet_seat.obj"/>
+    <mesh name="o19_sink_body" file="o19_sink_body.obj"/>
+    <mesh name="o19_sink_basin" file="o19_sink_basin.obj"/>
+    <mesh name="o19_sink_mirror" file="o19_sink_mirror.obj"/>
+  </asset>
+  <worldbody>
+    <light type="directional" dir="-0.35 -0.55 -0.76" castshadow="false" diffuse="0.32 0.32 0.32" specular="0 0 0"/>
+    <light type="directional" dir="0.6 0.25 -0.76" castshadow="false" diffuse="0.2 0.2 0.2" specular="0 0 0"/>
+    <light type="directional" dir="0.15 0.3 0.94" castshadow="false" diffuse="0.3 0.3 0.3" specular="0 0 0"/>
+    <geom name="floor_r0" mesh="floor_r0" material="mat_floor_r0" group="0"/>
+    <geom name="wall_r0" mesh="wall_r0" material="mat_wall_r0" group="1"/>
+    <geom name="floor_r1" mesh="floor_r1" material="mat_floor_r1" group="0"/>
+    <geom name="wall_r1" mesh="wall_r1" material="mat_wall_r1" group="1"/>
+    <geom name="floor_r2" mesh="floor_r2" material="mat_floor_r2" group="0"/>
+    <geom name="wall_r2" mesh="wall_r2" material="mat_wall_r2" group="1"/>
+    <geom name="floor_r3" mesh="floor_r3" material="mat_floor_r3" group="0"/>
+    <geom name="wall_r3" mesh="wall_r3" material="mat_wall_r3" group="1"/>
+    <geom name="floor_r4" mesh="floor_r4" material="mat_floor_r4" group="0"/>
+    <geom name="wall_r4" mesh="wall_r4" material="mat_wall_r4" group="1"/>
+    <geom name="ceiling" mesh="ceiling" material="mat_ceiling" group="1"/>
+    <geom name="exterior" mesh="exterior" material="mat_exterior" group="1"/>
+    <geom name="thresholds" mesh="thresholds" material="mat_thresholds" group="0"/>
+    <geom name="door_frames" mesh="door_frames" material="mat_door_frames" group="1"/>
+    <geom name="o0_bed_frame" mesh="o0_bed_frame" material="mat_o0_bed_frame" group="2"/>
+    <geom name="o0_bed_mattress" mesh="o0_bed_mattress" material="mat_o0_bed_mattress" group="2"/>
+    <geom name="o0_bed_cover" mesh="o0_bed_cover" material="mat_o0_bed_cover" group="2"/>
+    <geom name="o1_nightstand_body" mesh="o1_nightstand_body" material="mat_o1_nightstand_body" group="2"/>
+    <geom name="o1_nightstand_trim" mesh="o1_nightstand_trim" material="mat_o1_nightstand_trim" group="2"/>
+    <geom name="o2_wardrobe_body" mesh="o2_wardrobe_body" material="mat_o2_wardrobe_body" group="2"/>
+    <geom name="o2_wardrobe_trim" mesh="o2_wardrobe_trim" material="mat_o2_wardrobe_trim" group="2"/>
+    <geom name="o3_rug_rug" mesh="o3_rug_rug" material="mat_o3_rug_rug" group="3"/>
+    <geom name="o3_rug_border" mesh="o3_rug_border" material="mat_o3_rug_border" group="3"/>
+    <geom name="o4_bed_frame" mesh="o4_bed_frame" material="mat_o4_bed_frame" group="2"/>
+    <geom name="o4_bed_mattress" mesh="o4_bed_mattress" material="mat_o4_bed_mattress" group="2"/>
+    <geom name="o4_bed_cover" mesh="o4_bed_cover" material="mat_o4_bed_cover" group="2"/>
+    <geom name="o5_nightstand_body" mesh="o5_nightstand_body" material="mat_o5_nightstand_body" group="2"/>
+    <geom name="o5_nightstand_trim" mesh="o5_nightstand_trim" material="mat_o5_nightstand_trim" group="2"/>
+    <geom name="o6_wardrobe_body" mesh="o6_wardrobe_body" material="mat_o6_wardrobe_body" group="2"/>
+    <geom name="o6_wardrobe_trim" mesh="o6_wardrobe_trim" material="mat_o6_wardrobe_trim" group="2"/>
+    <geom name="o7_rug_rug" mesh="o7_rug_rug" material="mat_o7_rug_rug" group="3"/>
+    <geom name="o7_rug_border" mesh="o7_rug_border" material="mat_o7_rug_border" group="3"/>
+    <geom name="o8_lamp_metal" mesh="o8_lamp_metal" material="mat_o8_lamp_metal" group="2"/>
+    <geom name="o8_lamp_shade" mesh="o8_lamp_shade" material="mat_o8_lamp_shade" group="2"/>
+    <geom name="o9_sofa_base" mesh="o9_sofa_base" material="mat_o9_sofa_base" group="2"/>
+    <geom name="o9_sofa_feet" mesh="o9_sofa_feet" material="mat_o9_sofa_feet" group="2"/>
+    <geom name="o9_sofa_cushion" mesh="o9_sofa_cushion" material="mat_o9_sofa_cushion" group="2"/>
+    <geom name="o10_coffee_table_top" mesh="o10_coffee_table_top" material="mat_o10_coffee_table_top" group="2"/>
+    <geom name="o11_armchair_base" mesh="o11_armchair_base" material="mat_o11_armchair_base" group="2"/>
+    <geom name="o11_armchair_feet" mesh="o11_armchair_feet" material="mat_o11_armchair_feet" group="2"/>
+    <geom name="o11_armchair_cushion" mesh="o11_armchair_cushion" material="mat_o11_armchair_cushion" group="2"/>
+    <geom name="o12_bookshelf_frame" mesh="o12_bookshelf_frame" material="mat_o12_bookshelf_frame" group="2"/>
+    <geom name="o12_bookshelf_book3" mesh="o12_bookshelf_book3" material="mat_o12_bookshelf_book3" group="2"/>
+    <geom name="o12_bookshelf_book0" mesh="o12_bookshelf_book0" material="mat_o12_bookshelf_book0" group="2"/>
+    <geom name="o12_bookshelf_book2" mesh="o12_bookshelf_book2" material="mat_o12_bookshelf_book2" group="2"/>
+    <geom name="o12_bookshelf_book1" mesh="o12_bookshelf_book1" material="mat_o12_bookshelf_book1" group="2"/>
+    <geom name="o13_plant_pot" mesh="o13_plant_pot" material="mat_o13_plant_pot" group="2"/>
+    <geom name="o13_plant_leaves" mesh="o13_plant_leaves" material="mat_o13_plant_leaves" group="2"/>
+    <geom name="o14_lamp_metal" mesh="o14_lamp_metal" material="mat_o14_lamp_metal" group="2"/>
+    <geom name="o14_lamp_shade" mesh="o14_lamp_shade" material="mat_o14_lamp_shade" group="2"/>
+    <geom name="o15_fridge_body" mesh="o15_fridge_body" material="mat_o15_fridge_body" group="2"/>
+    <geom name="o15_fridge_trim" mesh="o15_fridge_trim" material="mat_o15_fridge_trim" group="2"/>
+    <geom name="o16_stove_body" mesh="o16_stove_body" material="mat_o16_stove_body" group="2"/>
+    <geom name="o16_stove_top" mesh="o16_stove_top" material="mat_o16_stove_top" group="2"/>
+    <geom name="o16_stove_burner" mesh="o16_stove_burner" material="mat_o16_stove_burner" group="2"/>
+    <geom name="o17_sink_body" mesh="o17_sink_body" material="mat_o17_sink_body" group="2"/>
+    <geom name="o17_sink_top" mesh="o17_sink_top" material="mat_o17_sink_top" group="2"/>
+    <geom name="o17_sink_basin" mesh="o17_sink_basin" material="mat_o17_sink_basin" group="2"/>
+    <geom name="o18_toilet_ceramic" mesh="o18_toilet_ceramic" material="mat_o18_toilet_ceramic" group="2"/>
+    <geom name="o18_toilet_seat" mesh="o18_toilet_seat" material="mat_o18_toilet_seat" group="2"/>
+    <geom name="o19_sink_body" mesh="o19_sink_body" material="mat_o19_sink_body" group="2"/>
+    <geom name="o19_sink_basin" mesh="o19_sink_basin" material="mat_o19_sink_basin" group="2"/>
+    <geom name="o19_sink_mirror" mesh="o19_sink_mirror" material="mat_o19_sink_mirror" group="2"/>
+  </worldbody>
+</mujoco>

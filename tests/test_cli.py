@@ -1,0 +1,111 @@
+"""CLI smoke runs and bad input: one clear message, a non-zero exit, no traceback, nothing half-written."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+import trimesh
+
+from vlncl.cli import main
+
+
+def run(args, capsys):
+    rc = main(args)
+    cap = capsys.readouterr()
+    return rc, cap.out, cap.err
+
+
+def test_help_for_every_command(capsys):
+    for cmd in ["build-scenes", "show-scene", "check-scenes"]:
+        with pytest.raises(SystemExit) as e:
+            main([cmd, "--help"])
+        assert e.value.code == 0
+        assert "usage: vlncl " + cmd in capsys.readouterr().out
+
+
+def test_show_scene_draws_a_map(tmp_path, tiny_dir, capsys):
+    import cv2
+
+    out = tmp_path / "map.png"
+    rc, _, _ = run(["show-scene", "--scenes", str(tiny_dir), "--scene", "tiny00", "--out", str(out)], capsys)
+    assert rc == 0
+    img = cv2.imread(str(out))
+    assert img is not None and img.shape[0] > 300 and img.shape[1] > 300
+    assert img.std() > 30  # rooms, furniture and graph drawn, not a blank canvas
+    # The living room colour (#f4d8a8 -> BGR 168,216,244) fills part of the map.
+    assert ((abs(img.astype(int) - [168, 216, 244]).sum(-1)) < 12).mean() > 0.02
+
+
+def test_check_scenes_passes_on_tiny(tiny_dir, capsys):
+    rc, out, _ = run(["check-scenes", "--scenes", str(tiny_dir)], capsys)
+    assert rc == 0 and "5/5 scenes ok" in out
+
+
+def _no_partial(d):
+    return not d.exists() or not [p for p in d.iterdir() if p.name.startswith(".")]
+
+
+def test_missing_mesh_file(tmp_path, capsys):
+    rc, _, err = run(["build-scenes", "--from-mesh", str(tmp_path / "nope.obj"), "--scene-id", "x", "--out", str(tmp_path / "o")], capsys)
+    assert rc == 2 and "nope.obj: mesh file not found" in err
+
+
+def test_unreadable_mesh(tmp_path, capsys):
+    f = tmp_path / "broken.glb"
+    f.write_bytes(b"this is not a glb file at all")
+    rc, _, err = run(["build-scenes", "--from-mesh", str(f), "--scene-id", "x", "--out", str(tmp_path / "o")], capsys)
+    assert rc == 2 and "broken.glb" in err and "cannot read" in err
+    assert _no_partial(tmp_path / "o")
+
+
+def test_mesh_without_floor(tmp_path, capsys):
+    f = tmp_path / "ball.obj"
+    trimesh.creation.icosphere(radius=0.3).export(f)
+    rc, _, err = run(["build-scenes", "--from-mesh", str(f), "--scene-id", "x", "--out", str(tmp_path / "o")], capsys)
+    assert rc == 2 and "no walkable floor" in err
+    assert _no_partial(tmp_path / "o") and not (tmp_path / "o" / "x").exists()
+
+
+def test_mesh_with_one_viewpoint(tmp_path, capsys):
+    # A 1.3 x 1.3 m closet: floor enough for one standing place, not two 1.7 m apart.
+    B = trimesh.creation.box
+    T = trimesh.transformations.translation_matrix
+    parts = [B([1.3, 1.3, 0.1], T([0, 0, -0.05]))]
+    for c, s in [([0, 0.7, 1.3], [1.5, 0.1, 2.6]), ([0, -0.7, 1.3], [1.5, 0.1, 2.6]),
+                 ([0.7, 0, 1.3], [0.1, 1.3, 2.6]), ([-0.7, 0, 1.3], [0.1, 1.3, 2.6])]:
+        parts.append(B(s, T(c)))
+    f = tmp_path / "closet.obj"
+    trimesh.util.concatenate(parts).export(f)
+    rc, _, err = run(["build-scenes", "--from-mesh", str(f), "--scene-id", "x", "--out", str(tmp_path / "o")], capsys)
+    assert rc == 2 and "viewpoint" in err and "at least 2" in err
+    assert not (tmp_path / "o" / "x").exists() and _no_partial(tmp_path / "o")
+
+
+def test_unknown_set(tmp_path, capsys):
+    rc, _, err = run(["build-scenes", "--set", "huge", "--out", str(tmp_path / "o")], capsys)
+    assert rc == 2 and "unknown scene set 'huge'" in err and "default, tiny" in err
+    assert not (tmp_path / "o").exists()
+
+
+def test_unknown_scene_id(tiny_dir, tmp_path, capsys):
+    rc, _, err = run(["show-scene", "--scenes", str(tiny_dir), "--scene", "nosuch", "--out", str(tmp_path / "m.png")], capsys)
+    assert rc == 2 and "unknown scene id 'nosuch'" in err and "tiny00" in err
+
+
+def test_escaping_scene_id(tmp_path, capsys):
+    f = tmp_path / "m.obj"
+    trimesh.creation.box([4, 4, 0.1]).export(f)
+    rc, _, err = run(["build-scenes", "--from-mesh", str(f), "--scene-id", "../x", "--out", str(tmp_path / "o")], capsys)
+    assert rc == 2 and "invalid scene id '../x'" in err
+    assert not (tmp_path / "x").exists()
+
+
+def test_no_traceback_from_the_console_script(tmp_path):
+    """The installed entry point prints one line and exits 2 on an expected mistake."""
+    r = subprocess.run([sys.executable, "-m", "vlncl.cli", "build-scenes", "--set", "nope", "--out", str(tmp_path)],
+                       capture_output=True, text=True)
+    assert r.returncode == 2
+    assert "Traceback" not in r.stderr and r.stderr.strip().count("\n") == 0
+    assert r.stderr.startswith("vlncl: error: unknown scene set 'nope'")

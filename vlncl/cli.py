@@ -1,0 +1,177 @@
+"""The ``vlncl`` command line: thin sub-commands over the package's modules.
+
+An expected mistake (:class:`~vlncl.errors.VlnclError`) is printed as one line,
+``vlncl: error: ...``, with exit status 2 and no traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from pathlib import Path
+
+from .errors import VlnclError
+
+DEFAULT_WORKDIR = "vlncl-work"
+
+
+def _add_common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--workdir", default=DEFAULT_WORKDIR, help="where caches and outputs go (default: ./vlncl-work)")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress bars or info logs")
+
+
+def default_scene_dir(workdir: str | Path, set_name: str, seed: int | None) -> Path:
+    """Where a scene set builds when no --out is given: keyed by the set's version and seed."""
+    from .scenes import get_set
+
+    s = get_set(set_name)
+    return Path(workdir) / "scenes" / f"{s.version}-seed{s.seed if seed is None else seed}"
+
+
+def cmd_build_scenes(a: argparse.Namespace) -> int:
+    from .scenes import build_from_mesh, build_set, get_set
+
+    if a.from_mesh:
+        if a.set:
+            raise VlnclError("give either --set or --from-mesh, not both")
+        if not a.scene_id:
+            raise VlnclError("--from-mesh needs --scene-id ID")
+        out = Path(a.out or Path(a.workdir) / "scenes" / "custom")
+        d = build_from_mesh(a.from_mesh, a.scene_id, out, up=a.up, scale=a.scale, seed=a.seed or 0)
+        print(f"wrote {d}")
+        return 0
+    name = a.set or "default"
+    get_set(name)  # fail early on an unknown name
+    out = Path(a.out) if a.out else default_scene_dir(a.workdir, name, a.seed)
+    workers = a.workers if a.workers else 1
+    build_set(name, out, seed=a.seed, workers=workers, progress=not a.quiet)
+    n = len((out / "scenes.txt").read_text().split())
+    print(f"wrote {n} scenes to {out}")
+    return 0
+
+
+def cmd_show_scene(a: argparse.Namespace) -> int:
+    from .scenes import draw_map, scene_dir
+
+    d = scene_dir(a.scenes, a.scene)
+    draw_map(d, a.out)
+    print(f"wrote {a.out}")
+    return 0
+
+
+def cmd_render_panorama(a: argparse.Namespace) -> int:
+    import json
+
+    import cv2
+    import numpy as np
+
+    from .io import atomic_write_bytes
+    from .scenes import scene_dir
+    from .sim.panorama import depth_to_rgb, labelled_grid
+    from .sim.render import PanoramaRenderer
+
+    d = scene_dir(a.scenes, a.scene)
+    vps = json.loads((d / "scene.json").read_text())["viewpoints"]
+    if a.viewpoint:
+        match = [v for v in vps if v["id"] == a.viewpoint]
+        if not match:
+            raise VlnclError(f"unknown viewpoint {a.viewpoint!r} in scene {a.scene}; e.g. {', '.join(v['id'] for v in vps[:3])}")
+        vp = match[0]
+    else:
+        vp = next((v for v in vps if "door" not in v), vps[0])
+    with PanoramaRenderer(d / "scene.xml", a.resolution, a.vfov, depth=a.depth) as r:
+        rgb, depth = r.render_panorama(vp["position"])
+    img = labelled_grid(rgb)
+    if depth is not None:
+        img = np.concatenate([img, labelled_grid(depth_to_rgb(depth))], axis=0)
+    ok, buf = cv2.imencode(".png", cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+    atomic_write_bytes(a.out, buf.tobytes())
+    print(f"wrote {a.out} (viewpoint {vp['id']} in {vp['room']})")
+    return 0
+
+
+def cmd_check_scenes(a: argparse.Namespace) -> int:
+    from .scenes import read_scene_ids, scene_dir
+    from .scenes.validate import check_scene
+
+    ids = [a.scene] if a.scene else read_scene_ids(a.scenes)
+    bad = 0
+    for sid in ids:
+        problems = check_scene(scene_dir(a.scenes, sid))
+        bad += bool(problems)
+        print(f"{sid}: {'ok' if not problems else f'{len(problems)} problem(s)'}")
+        for p in problems:
+            print(f"  - {p}")
+    print(f"{len(ids) - bad}/{len(ids)} scenes ok")
+    return 1 if bad else 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="vlncl", description="Vision-Language Navigation with Continual Learning on rendered scenes.")
+    from . import __version__
+
+    p.add_argument("--version", action="version", version=f"vlncl {__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+
+    b = sub.add_parser("build-scenes", help="build a procedural scene set, or a scene from your own mesh",
+                       description="Build a versioned procedural scene set (--set) or turn a mesh into a scene (--from-mesh).")
+    b.add_argument("--set", help="scene set name: tiny or default (default: default)")
+    b.add_argument("--out", help="output folder (default: WORKDIR/scenes/<version>-seed<N>)")
+    b.add_argument("--seed", type=int, help="set seed (default: the set's own, 0)")
+    b.add_argument("--workers", type=int, default=0, help="parallel build processes (default: 1)")
+    b.add_argument("--from-mesh", metavar="FILE", help="a mesh trimesh loads (OBJ, GLB, PLY)")
+    b.add_argument("--scene-id", help="id of the scene made from --from-mesh")
+    b.add_argument("--up", default="z", choices=["z", "y"], help="the mesh's up axis (default: z)")
+    b.add_argument("--scale", type=float, default=1.0, help="multiply mesh coordinates by this to get metres")
+    _add_common(b)
+    b.set_defaults(func=cmd_build_scenes)
+
+    s = sub.add_parser("show-scene", help="draw a top-down map of a scene",
+                       description="Draw rooms, furniture, viewpoints and graph edges of one scene to a PNG.")
+    s.add_argument("--scenes", required=True, help="scene-set folder (holds scenes.txt)")
+    s.add_argument("--scene", required=True, help="scene id")
+    s.add_argument("--out", required=True, help="output PNG")
+    _add_common(s)
+    s.set_defaults(func=cmd_show_scene)
+
+    r = sub.add_parser("render-panorama", help="render the 36 views of a viewpoint as a labelled 12 x 3 grid",
+                       description="Render the 36 discretized views (12 headings x 3 elevations) of one viewpoint.")
+    r.add_argument("--scenes", required=True, help="scene-set folder (holds scenes.txt)")
+    r.add_argument("--scene", required=True, help="scene id")
+    r.add_argument("--viewpoint", help="viewpoint id (default: the scene's first room viewpoint)")
+    r.add_argument("--out", required=True, help="output PNG")
+    r.add_argument("--resolution", type=int, default=256, help="pixels per view side (default 256)")
+    r.add_argument("--vfov", type=float, default=60.0, help="vertical field of view, degrees (default 60)")
+    r.add_argument("--depth", action="store_true", help="add a depth grid below the RGB grid")
+    _add_common(r)
+    r.set_defaults(func=cmd_render_panorama)
+
+    c = sub.add_parser("check-scenes", help="check scenes: compile, graph, viewpoints on floor, free edges",
+                       description="Re-check every scene of a folder from its files; exit 1 if any check fails.")
+    c.add_argument("--scenes", required=True, help="scene-set folder (holds scenes.txt)")
+    c.add_argument("--scene", help="check only this scene id")
+    _add_common(c)
+    c.set_defaults(func=cmd_check_scenes)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    a = parser.parse_args(argv)
+    if not getattr(a, "command", None):
+        parser.print_help()
+        return 2
+    logging.basicConfig(level=logging.WARNING if a.quiet else logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    try:
+        return int(a.func(a) or 0)
+    except VlnclError as e:
+        print(f"vlncl: error: {e}", file=sys.stderr)
+        return e.exit_code
+    except KeyboardInterrupt:
+        print("vlncl: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,29 @@
+"""Reading a scene-set folder: ``DIR/scenes.txt`` and ``DIR/<scene_id>/``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..errors import VlnclError
+from .builder import check_scene_id
+
+
+def read_scene_ids(scenes_dir: str | Path) -> list[str]:
+    """The scene ids listed in ``DIR/scenes.txt``."""
+    p = Path(scenes_dir) / "scenes.txt"
+    if not p.is_file():
+        raise VlnclError(f"{p}: not found (is {scenes_dir} a scene-set folder made by 'vlncl build-scenes'?)")
+    return p.read_text().split()
+
+
+def scene_dir(scenes_dir: str | Path, scene_id: str) -> Path:
+    """The folder of ``scene_id`` in a scene-set folder; an unknown id lists a few known ones."""
+    check_scene_id(scene_id)
+    ids = read_scene_ids(scenes_dir)
+    if scene_id not in ids:
+        shown = ", ".join(ids[:8]) + (" ..." if len(ids) > 8 else "")
+        raise VlnclError(f"unknown scene id {scene_id!r} in {scenes_dir}; known: {shown}")
+    d = Path(scenes_dir) / scene_id
+    if not (d / "scene.json").is_file():
+        raise VlnclError(f"{d}: listed in scenes.txt but its scene.json is missing; rebuild the set")
+    return d

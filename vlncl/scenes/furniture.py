@@ -1,0 +1,550 @@
+"""A catalogue of parametric furniture built with trimesh, and its placement in rooms.
+
+Every piece is built in a local frame: footprint centred on the origin, standing
+on z = 0, its front facing +y and its back at -y (the side that goes against a
+wall). A builder returns its parts grouped by material key and its size; sizes
+and colours vary with the house's RNG. :func:`furnish_room` places the pieces
+that suit a room type, against walls, in corners or in the middle, keeping door
+approaches clear and pieces apart.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+import trimesh
+from shapely.geometry import Polygon, box as sbox
+
+from .layout import House, Room
+from .meshes import MeshData
+
+# --------------------------------------------------------------------------- colours
+
+WOOD = [(0.55, 0.38, 0.24), (0.70, 0.55, 0.38), (0.36, 0.24, 0.16), (0.82, 0.72, 0.58), (0.25, 0.18, 0.14)]
+FABRIC = [(0.45, 0.50, 0.58), (0.62, 0.30, 0.28), (0.35, 0.45, 0.35), (0.70, 0.65, 0.55), (0.28, 0.30, 0.36), (0.80, 0.62, 0.30)]
+WHITE = (0.93, 0.93, 0.91)
+METAL = (0.62, 0.63, 0.65)
+DARK = (0.08, 0.08, 0.09)
+CERAMIC = (0.96, 0.96, 0.96)
+PLANT = [(0.20, 0.45, 0.18), (0.30, 0.55, 0.22), (0.16, 0.38, 0.24)]
+BOOKS = [(0.62, 0.15, 0.12), (0.15, 0.30, 0.55), (0.85, 0.70, 0.25), (0.20, 0.45, 0.30)]
+
+
+@dataclass
+class Piece:
+    """A built piece of furniture in its local frame."""
+
+    category: str
+    size: tuple[float, float, float]  # (width along x, depth along y, height)
+    parts: dict[str, list[trimesh.Trimesh]] = field(default_factory=dict)
+    colors: dict[str, tuple[float, float, float, float]] = field(default_factory=dict)
+    walkable: bool = False  # rugs: viewpoints may stand on them
+
+    def add(self, key: str, mesh: trimesh.Trimesh, rgb, alpha: float = 1.0) -> None:
+        self.parts.setdefault(key, []).append(mesh)
+        self.colors[key] = (*(round(float(c), 4) for c in rgb), alpha)
+
+
+def B(sx, sy, sz, cx=0.0, cy=0.0, z0=0.0) -> trimesh.Trimesh:
+    """A box of size (sx, sy, sz) whose bottom face is centred at (cx, cy, z0)."""
+    m = trimesh.creation.box([sx, sy, sz])
+    m.apply_translation([cx, cy, z0 + sz / 2])
+    return m
+
+
+def C(r, h, cx=0.0, cy=0.0, z0=0.0, sections=16) -> trimesh.Trimesh:
+    """A vertical cylinder standing on z0."""
+    m = trimesh.creation.cylinder(radius=r, height=h, sections=sections)
+    m.apply_translation([cx, cy, z0 + h / 2])
+    return m
+
+
+def S(r, cx=0.0, cy=0.0, cz=0.0) -> trimesh.Trimesh:
+    m = trimesh.creation.icosphere(subdivisions=1, radius=r)
+    m.apply_translation([cx, cy, cz])
+    return m
+
+
+def _pick(rng, options):
+    return options[int(rng.integers(len(options)))]
+
+
+def _legs(p: Piece, key, rgb, w, d, h, t=0.05, inset=0.04):
+    for sx in (-1, 1):
+        for sy in (-1, 1):
+            p.add(key, B(t, t, h, sx * (w / 2 - inset - t / 2), sy * (d / 2 - inset - t / 2)), rgb)
+
+
+# --------------------------------------------------------------------------- builders
+
+
+def bed(rng):
+    w = _pick(rng, [0.95, 1.4, 1.6, 1.8])
+    d, wood, cloth = 2.05, _pick(rng, WOOD), _pick(rng, FABRIC)
+    p = Piece("bed", (w, d + 0.06, 1.0))
+    p.add("frame", B(w, d, 0.3, 0, 0.03), wood)
+    p.add("frame", B(w, 0.06, 1.0, 0, -d / 2), wood)  # headboard at the back
+    p.add("mattress", B(w - 0.06, d - 0.1, 0.22, 0, 0.05, 0.3), WHITE)
+    p.add("cover", B(w - 0.02, d * 0.6, 0.05, 0, d * 0.2, 0.5), cloth)
+    for k in range(1 if w < 1.2 else 2):
+        cx = 0 if w < 1.2 else (k - 0.5) * w / 2
+        p.add("mattress", B(min(0.6, w / 2 - 0.1), 0.35, 0.12, cx, -d / 2 + 0.3, 0.52), WHITE)
+    return p
+
+
+def wardrobe(rng):
+    w, d, h, wood = rng.uniform(1.0, 1.6), 0.6, rng.uniform(1.9, 2.2), _pick(rng, WOOD)
+    p = Piece("wardrobe", (w, d, h))
+    p.add("body", B(w, d, h), wood)
+    p.add("trim", B(0.02, 0.02, h * 0.85, 0, d / 2, 0.08), DARK)  # the gap between the doors
+    for s in (-1, 1):
+        p.add("trim", B(0.03, 0.04, 0.25, s * 0.07, d / 2, h * 0.45), METAL)
+    return p
+
+
+def nightstand(rng):
+    w, wood = rng.uniform(0.4, 0.55), _pick(rng, WOOD)
+    p = Piece("nightstand", (w, 0.42, 0.55))
+    p.add("body", B(w, 0.4, 0.55), wood)
+    p.add("trim", B(w * 0.8, 0.02, 0.15, 0, 0.2, 0.32), tuple(c * 0.7 for c in wood))
+    return p
+
+
+def sofa(rng, arm=True, seats=None):
+    seats = seats or int(rng.integers(2, 4))
+    w, d, cloth = 0.7 * seats + (0.4 if arm else 0), rng.uniform(0.85, 0.95), _pick(rng, FABRIC)
+    p = Piece("sofa" if seats > 1 else "armchair", (w, d, 0.85))
+    p.add("base", B(w, d, 0.25, 0, 0, 0.08), cloth)
+    p.add("base", B(w, 0.2, 0.55, 0, -d / 2 + 0.1, 0.3), cloth)  # back
+    for s in (-1, 1):
+        p.add("base", B(0.2, d, 0.35, s * (w / 2 - 0.1), 0, 0.3), cloth)  # arms
+        p.add("feet", B(0.06, 0.06, 0.08, s * (w / 2 - 0.1), d / 2 - 0.1), DARK)
+        p.add("feet", B(0.06, 0.06, 0.08, s * (w / 2 - 0.1), -d / 2 + 0.1), DARK)
+    lighter = tuple(min(1.0, c * 1.2) for c in p.colors["base"][:3])
+    inner = w - 0.4
+    for k in range(seats):
+        cx = -inner / 2 + inner * (k + 0.5) / seats
+        p.add("cushion", B(inner / seats - 0.03, d - 0.3, 0.12, cx, 0.08, 0.33), lighter)
+    return p
+
+
+def armchair(rng):
+    return sofa(rng, seats=1)
+
+
+def coffee_table(rng):
+    w, d, wood = rng.uniform(0.9, 1.3), rng.uniform(0.5, 0.7), _pick(rng, WOOD)
+    p = Piece("coffee_table", (w, d, 0.45))
+    p.add("top", B(w, d, 0.05, z0=0.4), wood)
+    _legs(p, "top", wood, w, d, 0.4)
+    return p
+
+
+def tv_stand(rng):
+    w, wood = rng.uniform(1.3, 1.9), _pick(rng, WOOD)
+    p = Piece("tv_stand", (w, 0.45, 1.25))
+    p.add("body", B(w, 0.45, 0.5), wood)
+    tv_w = min(w - 0.1, rng.uniform(1.0, 1.4))
+    p.add("tv", B(tv_w, 0.05, tv_w * 0.56, 0, -0.05, 0.58), DARK)
+    p.add("tv", B(0.3, 0.2, 0.08, 0, -0.05, 0.5), DARK)
+    return p
+
+
+def dining_table(rng):
+    w, d, wood = rng.uniform(1.4, 1.9), rng.uniform(0.8, 1.0), _pick(rng, WOOD)
+    p = Piece("dining_table", (w, d, 0.75))
+    p.add("top", B(w, d, 0.05, z0=0.7), wood)
+    _legs(p, "top", wood, w, d, 0.7, t=0.07)
+    return p
+
+
+def chair(rng):
+    wood = _pick(rng, WOOD)
+    p = Piece("chair", (0.45, 0.48, 0.95))
+    p.add("frame", B(0.45, 0.45, 0.05, 0, 0.015, 0.45), wood)
+    p.add("frame", B(0.45, 0.04, 0.5, 0, -0.22, 0.45), wood)
+    _legs(p, "frame", wood, 0.45, 0.45, 0.45, t=0.04, inset=0.02)
+    return p
+
+
+def fridge(rng):
+    w, h = rng.uniform(0.6, 0.8), rng.uniform(1.7, 1.95)
+    col = _pick(rng, [WHITE, METAL])
+    p = Piece("fridge", (w, 0.7, h))
+    p.add("body", B(w, 0.68, h), col)
+    p.add("trim", B(w, 0.02, 0.015, 0, 0.34, h * 0.62), DARK)
+    p.add("trim", B(0.03, 0.04, 0.4, w / 2 - 0.08, 0.35, h * 0.68), DARK)
+    return p
+
+
+def stove(rng):
+    w = _pick(rng, [0.6, 0.75])
+    p = Piece("stove", (w, 0.62, 0.95))
+    p.add("body", B(w, 0.6, 0.9), _pick(rng, [WHITE, METAL]))
+    p.add("top", B(w, 0.6, 0.03, z0=0.9), DARK)
+    for sx in (-1, 1):
+        for sy in (-1, 1):
+            p.add("burner", C(0.08, 0.02, sx * w / 4, sy * 0.14, 0.93), METAL)
+    p.add("top", B(w * 0.8, 0.02, 0.45, 0, 0.3, 0.25), DARK)  # oven door window
+    return p
+
+
+def counter(rng, with_sink=False):
+    w = rng.uniform(1.2, 2.2)
+    body, top = _pick(rng, [WHITE, *WOOD[:2], (0.5, 0.55, 0.6)]), _pick(rng, [(0.2, 0.2, 0.22), (0.85, 0.82, 0.78), (0.45, 0.42, 0.40)])
+    p = Piece("sink" if with_sink else "counter", (w, 0.62, 0.92))
+    p.add("body", B(w, 0.6, 0.88), body)
+    p.add("top", B(w, 0.62, 0.04, z0=0.88), top)
+    if with_sink:
+        p.add("basin", B(0.5, 0.38, 0.012, 0, 0.02, 0.92), METAL)
+        p.add("basin", C(0.015, 0.3, 0, -0.22, 0.92), METAL)  # tap
+    else:
+        for k in range(int(w // 0.6)):
+            p.add("trim", B(0.15, 0.02, 0.02, -w / 2 + 0.3 + 0.6 * k, 0.31, 0.75), METAL)
+    return p
+
+
+def kitchen_sink(rng):
+    return counter(rng, with_sink=True)
+
+
+def vanity(rng):
+    w, body = rng.uniform(0.6, 1.0), _pick(rng, [WHITE, *WOOD])
+    p = Piece("sink", (w, 0.5, 0.9))
+    p.add("body", B(w, 0.48, 0.82), body)
+    p.add("basin", B(w - 0.06, 0.46, 0.06, 0, 0, 0.82), CERAMIC)
+    p.add("basin", C(0.015, 0.25, 0, -0.18, 0.88), METAL)
+    p.add("mirror", B(w * 0.9, 0.02, 0.7, 0, -0.24, 1.15), (0.75, 0.82, 0.85))
+    return p
+
+
+def toilet(rng):
+    p = Piece("toilet", (0.42, 0.7, 0.8))
+    p.add("ceramic", C(0.17, 0.4, 0, 0.08), CERAMIC)
+    p.add("ceramic", B(0.4, 0.2, 0.4, 0, -0.24, 0.4), CERAMIC)
+    p.add("ceramic", B(0.36, 0.36, 0.4, 0, -0.12), CERAMIC)
+    p.add("seat", C(0.18, 0.03, 0, 0.08, 0.4), _pick(rng, [CERAMIC, WOOD[3], DARK]))
+    return p
+
+
+def bathtub(rng):
+    w, d = rng.uniform(1.5, 1.75), 0.75
+    p = Piece("bathtub", (w, d, 0.58))
+    t = 0.08
+    p.add("tub", B(w, d, 0.1), CERAMIC)
+    p.add("tub", B(w, t, 0.48, 0, -d / 2 + t / 2, 0.1), CERAMIC)
+    p.add("tub", B(w, t, 0.48, 0, d / 2 - t / 2, 0.1), CERAMIC)
+    p.add("tub", B(t, d - 2 * t, 0.48, -w / 2 + t / 2, 0, 0.1), CERAMIC)
+    p.add("tub", B(t, d - 2 * t, 0.48, w / 2 - t / 2, 0, 0.1), CERAMIC)
+    p.add("water", B(w - 2 * t, d - 2 * t, 0.01, 0, 0, 0.35), (0.55, 0.75, 0.85))
+    return p
+
+
+def shower(rng):
+    s = rng.uniform(0.85, 1.0)
+    p = Piece("shower", (s, s, 2.05))
+    p.add("tray", B(s, s, 0.06), CERAMIC)
+    p.add("glass", B(s, 0.02, 1.9, 0, s / 2 - 0.01, 0.06), (0.70, 0.85, 0.90), 0.35)
+    p.add("glass", B(0.02, s, 1.9, s / 2 - 0.01, 0, 0.06), (0.70, 0.85, 0.90), 0.35)
+    p.add("metal", C(0.015, 1.95, 0, -s / 2 + 0.05, 0.06, 8), METAL)
+    p.add("metal", C(0.1, 0.02, 0, -s / 2 + 0.2, 1.9), METAL)
+    return p
+
+
+def desk(rng):
+    w, wood = rng.uniform(1.1, 1.6), _pick(rng, WOOD)
+    p = Piece("desk", (w, 0.65, 1.2))
+    p.add("top", B(w, 0.65, 0.04, z0=0.72), wood)
+    _legs(p, "top", wood, w, 0.65, 0.72)
+    p.add("monitor", B(0.55, 0.03, 0.33, 0, -0.18, 0.86), DARK)
+    p.add("monitor", B(0.06, 0.06, 0.1, 0, -0.2, 0.76), DARK)
+    return p
+
+
+def office_chair(rng):
+    p = Piece("office_chair", (0.6, 0.6, 1.05))
+    p.add("base", C(0.28, 0.04, 0, 0, 0.02, 10), DARK)
+    p.add("base", C(0.03, 0.4, 0, 0, 0.05, 8), METAL)
+    cloth = _pick(rng, FABRIC)
+    p.add("seat", B(0.48, 0.48, 0.08, 0, 0.02, 0.45), cloth)
+    p.add("seat", B(0.46, 0.06, 0.5, 0, -0.24, 0.55), cloth)
+    return p
+
+
+def bookshelf(rng):
+    w, h, wood = rng.uniform(0.8, 1.2), rng.uniform(1.6, 2.0), _pick(rng, WOOD)
+    p = Piece("bookshelf", (w, 0.35, h))
+    t = 0.025
+    p.add("frame", B(w, t, h, 0, -0.35 / 2 + t / 2), wood)
+    for s in (-1, 1):
+        p.add("frame", B(t, 0.35, h, s * (w / 2 - t / 2), 0), wood)
+    n = 5
+    for k in range(n):
+        z = k * (h - t) / (n - 1)
+        p.add("frame", B(w, 0.35, t, 0, 0, z), wood)
+        if k < n - 1:
+            x = -w / 2 + t
+            while x < w / 2 - t - 0.05:
+                bw = float(rng.uniform(0.03, 0.06))
+                bh = float(rng.uniform(0.18, 0.26))
+                if x + bw > w / 2 - t:
+                    break
+                key = f"book{int(rng.integers(len(BOOKS)))}"
+                p.add(key, B(bw, 0.24, bh, x + bw / 2, 0.0, z + t), BOOKS[int(key[4:])])
+                x += bw + 0.004
+    return p
+
+
+def plant(rng):
+    r, h = rng.uniform(0.14, 0.22), rng.uniform(0.8, 1.5)
+    p = Piece("plant", (2 * r + 0.3, 2 * r + 0.3, h))
+    p.add("pot", C(r, 0.35, sections=12), _pick(rng, [(0.72, 0.38, 0.24), CERAMIC, DARK]))
+    green = _pick(rng, PLANT)
+    p.add("leaves", C(0.02, h - 0.5, 0, 0, 0.35, 6), (0.35, 0.25, 0.15))
+    for k in range(3):
+        a = 2 * np.pi * k / 3
+        p.add("leaves", S(r + 0.06, 0.07 * np.cos(a), 0.07 * np.sin(a), h - 0.2 - 0.12 * k), green)
+    return p
+
+
+def lamp(rng):
+    h = rng.uniform(1.5, 1.75)
+    p = Piece("lamp", (0.4, 0.4, h))
+    p.add("metal", C(0.14, 0.03, sections=12), DARK)
+    p.add("metal", C(0.015, h - 0.3, 0, 0, 0.03, 6), METAL)
+    shade = trimesh.creation.cone(radius=0.2, height=0.3, sections=16)
+    shade.apply_transform(trimesh.transformations.rotation_matrix(np.pi, [1, 0, 0]))
+    shade.apply_translation([0, 0, h])
+    p.add("shade", shade, _pick(rng, [(0.95, 0.9, 0.75), (0.9, 0.85, 0.8), (0.85, 0.75, 0.55)]))
+    return p
+
+
+def rug(rng):
+    w, d = rng.uniform(1.4, 2.4), rng.uniform(1.0, 1.7)
+    p = Piece("rug", (w, d, 0.012), walkable=True)
+    base = _pick(rng, FABRIC)
+    p.add("rug", B(w, d, 0.012), base)
+    p.add("border", B(w - 0.16, d - 0.16, 0.002, 0, 0, 0.012), tuple(min(1.0, c * 1.35) for c in base))
+    return p
+
+
+def washing_machine(rng):
+    p = Piece("washing_machine", (0.6, 0.6, 0.85))
+    p.add("body", B(0.6, 0.58, 0.85), WHITE)
+    door = trimesh.creation.cylinder(radius=0.17, height=0.03, sections=20)
+    door.apply_transform(trimesh.transformations.rotation_matrix(np.pi / 2, [1, 0, 0]))
+    door.apply_translation([0, 0.29, 0.42])
+    p.add("door", door, (0.25, 0.28, 0.32))
+    return p
+
+
+def shelf(rng):
+    p = bookshelf(rng)
+    p.category = "shelf"
+    return p
+
+
+CATALOGUE: dict[str, Callable[[np.random.Generator], Piece]] = {
+    f.__name__: f
+    for f in [
+        bed, wardrobe, nightstand, sofa, armchair, coffee_table, tv_stand, dining_table, chair, fridge, stove,
+        counter, kitchen_sink, vanity, toilet, bathtub, shower, desk, office_chair, bookshelf, plant, lamp, rug,
+        washing_machine, shelf,
+    ]
+}
+
+# What each room type holds: (builder, placement rule, probability). Rules:
+# "wall" back against a wall; "corner" in a corner; "center" near the middle;
+# "front:K" in front of the K-th piece placed; "beside:K" next to it along its wall;
+# "opposite:K" against the wall facing it; "around:K" chairs around a table.
+ROOM_FURNITURE: dict[str, list[tuple[str, str, float]]] = {
+    "bedroom": [("bed", "wall", 1.0), ("nightstand", "beside:0", 0.9), ("wardrobe", "wall", 0.8),
+                ("rug", "center", 0.4), ("desk", "wall", 0.3), ("plant", "corner", 0.4), ("lamp", "corner", 0.3)],
+    "living_room": [("sofa", "wall", 1.0), ("coffee_table", "front:0", 0.9), ("tv_stand", "opposite:0", 0.8),
+                    ("armchair", "wall", 0.6), ("rug", "center", 0.6), ("bookshelf", "wall", 0.5),
+                    ("plant", "corner", 0.7), ("lamp", "corner", 0.5)],
+    "kitchen": [("fridge", "corner", 1.0), ("stove", "wall", 1.0), ("kitchen_sink", "wall", 1.0),
+                ("counter", "wall", 0.8), ("plant", "corner", 0.2)],
+    "dining_room": [("dining_table", "center", 1.0), ("chair", "around:0", 1.0), ("shelf", "wall", 0.5),
+                    ("plant", "corner", 0.6), ("lamp", "corner", 0.3)],
+    "bathroom": [("toilet", "wall", 1.0), ("vanity", "wall", 1.0), ("bathtub", "wall", 0.5), ("shower", "corner", 0.6)],
+    "office": [("desk", "wall", 1.0), ("office_chair", "front:0", 1.0), ("bookshelf", "wall", 0.8),
+               ("plant", "corner", 0.5), ("lamp", "corner", 0.4), ("armchair", "wall", 0.2)],
+    "laundry_room": [("washing_machine", "wall", 1.0), ("shelf", "wall", 0.6), ("counter", "wall", 0.4)],
+    "hallway": [("plant", "corner", 0.5), ("rug", "center", 0.4), ("lamp", "corner", 0.2)],
+}
+
+
+# --------------------------------------------------------------------------- placement
+
+
+@dataclass
+class Placed:
+    """A piece placed in the world: centre of its footprint (x, y), yaw (multiple of 90 degrees)."""
+
+    piece: Piece
+    room: str
+    x: float
+    y: float
+    yaw_deg: int
+    wall: int | None = None  # index of the wall side it stands against
+
+    def footprint(self) -> Polygon:
+        w, d, _ = self.piece.size
+        if self.yaw_deg % 180:
+            w, d = d, w
+        return sbox(self.x - w / 2, self.y - d / 2, self.x + w / 2, self.y + d / 2)
+
+    def world_meshes(self) -> dict[str, MeshData]:
+        """Each material group as one mesh in world coordinates."""
+        T = trimesh.transformations.rotation_matrix(np.deg2rad(self.yaw_deg), [0, 0, 1])
+        T[:2, 3] = [self.x, self.y]
+        out = {}
+        for key, parts in self.piece.parts.items():
+            m = trimesh.util.concatenate(parts)
+            m.apply_transform(T)
+            out[key] = MeshData.from_trimesh(m)
+        return out
+
+    def bbox(self) -> tuple[list[float], list[float]]:
+        x0, y0, x1, y1 = self.footprint().bounds
+        return [x0, y0, 0.0], [x1, y1, self.piece.size[2]]
+
+
+# Wall sides of a room interior: 0 south (y0, faces +y), 1 north (y1, faces -y), 2 west (x0, faces +x), 3 east (x1, faces -x).
+_SIDE_YAW = {0: 0, 1: 180, 2: -90, 3: 90}
+
+
+def _door_keepout(house: House, room: Room) -> list[Polygon]:
+    """Zones in front of each door of the room (1.0 m deep) that furniture must leave free."""
+    x0, y0, x1, y1 = room.interior(house.wall_thickness)
+    zones = []
+    for d in house.doors:
+        if room.id not in d.rooms:
+            continue
+        a, b = d.span[0] - 0.25, d.span[1] + 0.25
+        if d.axis == "x":
+            zones.append(sbox(a, d.line - 1.0, b, d.line + 1.0))
+        else:
+            zones.append(sbox(d.line - 1.0, a, d.line + 1.0, b))
+    return zones
+
+
+def _against_wall(side: int, t: float, interior, w, d, gap=0.02):
+    """Centre and yaw of a w x d piece with its back on wall ``side`` at position t in [0, 1] along it."""
+    x0, y0, x1, y1 = interior
+    yaw = _SIDE_YAW[side]
+    if side in (0, 1):
+        x = x0 + w / 2 + t * (x1 - x0 - w)
+        y = y0 + d / 2 + gap if side == 0 else y1 - d / 2 - gap
+    else:
+        y = y0 + w / 2 + t * (y1 - y0 - w)
+        x = x0 + d / 2 + gap if side == 2 else x1 - d / 2 - gap
+    return x, y, yaw
+
+
+def _front_offset(p: Placed, dist: float) -> tuple[float, float]:
+    """A point ``dist`` metres in front of a placed piece's front face."""
+    yaw = np.deg2rad(p.yaw_deg)
+    fx, fy = -np.sin(yaw), np.cos(yaw)  # local +y rotated by yaw
+    reach = p.piece.size[1] / 2 + dist
+    return p.x + fx * reach, p.y + fy * reach
+
+
+def furnish_room(house: House, room: Room, rng: np.random.Generator) -> list[Placed]:
+    """Place the furniture of one room. Pieces that find no valid spot are left out."""
+    interior = room.interior(house.wall_thickness)
+    inner = sbox(*interior)
+    keepout = _door_keepout(house, room)
+    placed: list[Placed] = []
+    anchors: dict[int, Placed | None] = {}
+
+    def free(p: Placed) -> bool:
+        fp = p.footprint()
+        if not inner.buffer(1e-6).contains(fp):
+            return False
+        if p.piece.walkable:
+            return not any(q.piece.walkable and fp.intersects(q.footprint()) for q in placed)
+        if any(fp.intersects(z) for z in keepout):
+            return False
+        return not any((not q.piece.walkable) and fp.buffer(0.05).intersects(q.footprint()) for q in placed)
+
+    for k, (name, rule, prob) in enumerate(ROOM_FURNITURE[room.type]):
+        anchors[k] = None
+        if rng.random() > prob:
+            continue
+        kind, _, ref = rule.partition(":")
+        anchor = anchors.get(int(ref)) if ref else None
+        if ref and anchor is None:
+            continue
+        if kind == "around":
+            placed += _chairs_around(anchor, room, rng, free)
+            continue
+        piece = CATALOGUE[name](rng)
+        w, d, _ = piece.size
+        got = None
+        for _ in range(40):
+            if kind in ("wall", "corner"):
+                side = int(rng.integers(4))
+                t = float(rng.choice([0.0, 1.0])) if kind == "corner" else float(rng.uniform(0, 1))
+                cand = Placed(piece, room.id, *_against_wall(side, t, interior, w, d), wall=side)
+            elif kind == "center":
+                cx, cy = (interior[0] + interior[2]) / 2, (interior[1] + interior[3]) / 2
+                yaw = 0 if (interior[2] - interior[0]) >= (interior[3] - interior[1]) else 90
+                cand = Placed(piece, room.id, cx + rng.uniform(-0.3, 0.3), cy + rng.uniform(-0.3, 0.3), yaw)
+            elif kind == "front":
+                fx, fy = _front_offset(anchor, rng.uniform(0.35, 0.55) if name == "coffee_table" else 0.05)
+                yaw = anchor.yaw_deg if name == "coffee_table" else (anchor.yaw_deg + 180) % 360
+                fx2, fy2 = fx + (-np.sin(np.deg2rad(anchor.yaw_deg))) * d / 2, fy + np.cos(np.deg2rad(anchor.yaw_deg)) * d / 2
+                cand = Placed(piece, room.id, fx2, fy2, yaw)
+            elif kind == "beside":
+                side = anchor.wall
+                along = np.array([1.0, 0.0]) if side in (0, 1) else np.array([0.0, 1.0])
+                s = float(rng.choice([-1, 1]))
+                aw = anchor.piece.size[0]
+                off = (aw / 2 + w / 2 + 0.05) * s
+                back = np.array(_against_wall(side, 0.5, interior, w, d)[:2])
+                pos = np.array([anchor.x, anchor.y]) * along + back * (1 - along) + along * off
+                cand = Placed(piece, room.id, float(pos[0]), float(pos[1]), _SIDE_YAW[side], wall=side)
+            elif kind == "opposite":
+                side = {0: 1, 1: 0, 2: 3, 3: 2}[anchor.wall]
+                x, y, yaw = _against_wall(side, 0.5, interior, w, d)
+                if side in (0, 1):
+                    x = anchor.x + rng.uniform(-0.2, 0.2)
+                else:
+                    y = anchor.y + rng.uniform(-0.2, 0.2)
+                cand = Placed(piece, room.id, x, y, yaw, wall=side)
+            else:
+                raise ValueError(f"unknown placement rule {rule!r}")
+            cand.x, cand.y = round(float(cand.x), 3), round(float(cand.y), 3)
+            cand.yaw_deg = int(cand.yaw_deg) % 360
+            if free(cand):
+                got = cand
+                break
+        if got is not None:
+            placed.append(got)
+            anchors[k] = got
+    return placed
+
+
+def _chairs_around(table: Placed, room: Room, rng, free) -> list[Placed]:
+    """Chairs on the two long sides of a table, facing it."""
+    out = []
+    w, d, _ = table.piece.size
+    n_side = max(1, int(w // 0.6))
+    long_x = table.yaw_deg % 180 == 0
+    for s in (-1, 1):
+        for k in range(n_side):
+            along = -w / 2 + w * (k + 0.5) / n_side
+            piece = chair(rng)
+            off = d / 2 + 0.32  # chair centre: clear of the table edge by the 5 cm placement margin
+            if long_x:
+                x, y, yaw = table.x + along, table.y + s * off, 180 if s > 0 else 0
+            else:
+                x, y, yaw = table.x + s * off, table.y + along, 90 if s > 0 else 270
+            c = Placed(piece, room.id, round(float(x), 3), round(float(y), 3), yaw)
+            if free(c):
+                out.append(c)
+    return out

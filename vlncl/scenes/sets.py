@@ -1,0 +1,176 @@
+"""Versioned scene sets: a registry of named, seeded collections of procedural houses.
+
+A set is data, like dm_control's mazes: it is generated deterministically from
+its seed, and any change to the generator that alters its scenes must bump the
+set's version (``tiny-v1`` -> ``tiny-v2``), so that results stay comparable.
+
+``DIR/`` of a built set holds ``scenes.txt`` (one id a line), ``scene_set.json``
+(name, version, seed, split assignment) and one folder per scene. Each scene is
+built in a staging folder and renamed into place, so a killed build leaves only
+complete scenes; a rerun skips the ones that are done.
+"""
+
+from __future__ import annotations
+
+import os
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import VlnclError
+from ..io import atomic_write_json, atomic_write_text, dumps_json, staging_dir
+from .builder import HouseParams, build_house
+
+SPLITS = ("seen", "val_unseen", "test_unseen")
+_SPLIT_STREAM = 99  # RNG stream of the split assignment
+
+
+@dataclass(frozen=True)
+class SceneSet:
+    """A named, versioned, seeded set of procedural houses."""
+
+    name: str
+    version: str  # bumped whenever a change to the generator alters this set's scenes
+    n_houses: int
+    split_sizes: tuple[int, int, int]  # houses in seen, val_unseen, test_unseen
+    rooms: tuple[int, int]  # room count range, inclusive
+    area_scale: float  # multiplies the target area of every room
+    prefix: str  # scene ids are prefix + index
+    seed: int = 0
+
+    def scene_ids(self) -> list[str]:
+        width = max(2, len(str(self.n_houses - 1)))
+        return [f"{self.prefix}{i:0{width}d}" for i in range(self.n_houses)]
+
+    def house_params(self, seed: int) -> list[HouseParams]:
+        out = []
+        for i, sid in enumerate(self.scene_ids()):
+            house_seed = int(np.random.default_rng([seed, i]).integers(2**31))
+            n_rooms = int(np.random.default_rng([house_seed, 0]).integers(self.rooms[0], self.rooms[1] + 1))
+            out.append(HouseParams(sid, house_seed, n_rooms, self.area_scale))
+        return out
+
+    def splits(self, seed: int) -> dict[str, list[str]]:
+        """The recorded assignment of every house to seen / val_unseen / test_unseen."""
+        ids = self.scene_ids()
+        order = np.random.default_rng([seed, _SPLIT_STREAM]).permutation(len(ids))
+        out, k = {}, 0
+        for split, size in zip(SPLITS, self.split_sizes):
+            out[split] = sorted(ids[i] for i in order[k : k + size])
+            k += size
+        return out
+
+
+_REGISTRY: dict[str, SceneSet] = {}
+
+
+def register(s: SceneSet) -> SceneSet:
+    if s.name in _REGISTRY:
+        raise ValueError(f"scene set {s.name!r} is already registered")
+    if sum(s.split_sizes) != s.n_houses:
+        raise ValueError(f"scene set {s.name!r}: split sizes {s.split_sizes} do not add up to {s.n_houses}")
+    _REGISTRY[s.name] = s
+    return s
+
+
+def get_set(name: str) -> SceneSet:
+    """The registered set ``name``; an unknown name lists the known ones."""
+    try:
+        return _REGISTRY[name]
+    except KeyError:
+        raise VlnclError(f"unknown scene set {name!r}; known sets: {', '.join(sorted(_REGISTRY))}") from None
+
+
+def registered_sets() -> list[str]:
+    return sorted(_REGISTRY)
+
+
+# tiny: 5 small houses that build in seconds, for tests (2 seen, 2 val_unseen, 1 test_unseen).
+register(SceneSet("tiny", "tiny-v1", 5, (2, 2, 1), rooms=(4, 5), area_scale=0.85, prefix="tiny"))
+# default: the CPU benchmark, 40 houses of 4-10 rooms.
+register(SceneSet("default", "default-v1", 40, (24, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house"))
+
+
+def _build_one(args) -> str:
+    params, out_dir, meta = args
+    final = Path(out_dir) / params.scene_id
+    with staging_dir(final) as tmp:
+        build_house(params, tmp, meta)
+    return params.scene_id
+
+
+def _scene_done(scene_dir: Path, meta: dict) -> bool:
+    """A scene folder is complete (and from this set and seed) if its scene.json says so."""
+    import json
+
+    p = scene_dir / "scene.json"
+    if not (p.is_file() and (scene_dir / "scene.xml").is_file() and (scene_dir / "connectivity.json").is_file()):
+        return False
+    try:
+        s = json.loads(p.read_text())
+    except json.JSONDecodeError:
+        return False
+    return all(s.get(k) == v for k, v in meta.items())
+
+
+def build_set(name: str, out: str | Path, seed: int | None = None, workers: int = 1, progress: bool = True) -> Path:
+    """Build scene set ``name`` into ``out``; scenes already built with the same set, seed and split are kept.
+
+    Args:
+        name: a registered set name (``tiny``, ``default``).
+        out: the output folder (``DIR``).
+        seed: overrides the set's default seed.
+        workers: parallel build processes.
+        progress: show a progress bar.
+
+    Returns:
+        The output folder.
+    """
+    s = get_set(name)
+    seed = s.seed if seed is None else int(seed)
+    out = Path(out)
+    manifest = out / "scene_set.json"
+    splits = s.splits(seed)
+    info = {"name": s.name, "version": s.version, "seed": seed, "splits": splits, "scenes": s.scene_ids()}
+    if manifest.is_file():
+        import json
+
+        try:
+            old = json.loads(manifest.read_text())
+        except json.JSONDecodeError:
+            old = {}
+        if (old.get("version"), old.get("seed")) != (s.version, seed):
+            raise VlnclError(
+                f"{manifest}: this folder holds scene set {old.get('version')!r} seed {old.get('seed')!r}, "
+                f"not {s.version!r} seed {seed}; choose another --out or delete the folder"
+            )
+    split_of = {sid: sp for sp, ids in splits.items() for sid in ids}
+    jobs = []
+    for p in s.house_params(seed):
+        meta = {"scene_set": s.version, "split": split_of[p.scene_id], "set_seed": seed}
+        if not _scene_done(out / p.scene_id, meta):
+            jobs.append((p, str(out), meta))
+    out.mkdir(parents=True, exist_ok=True)
+    if jobs:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(jobs), desc=f"build {s.version}", unit="scene", disable=not progress)
+        if workers > 1 and len(jobs) > 1:
+            with ProcessPoolExecutor(max_workers=workers) as ex:
+                for _ in ex.map(_build_one, jobs):
+                    bar.update()
+        else:
+            for j in jobs:
+                _build_one(j)
+                bar.update()
+        bar.close()
+    atomic_write_text(out / "scenes.txt", "".join(f"{sid}\n" for sid in s.scene_ids()))
+    if not manifest.is_file() or manifest.read_text() != dumps_json(info):
+        atomic_write_json(manifest, info)
+    return out
+
+
+def default_workers() -> int:
+    return max(1, min(4, os.cpu_count() or 1))
