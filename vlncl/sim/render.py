@@ -87,14 +87,26 @@ def select_backend() -> str:
     )
 
 
+# The headlight is pinned to one world direction, so that lighting is static in the world (as in a
+# captured panorama) instead of following each view like a flash.
+HEADLIGHT_DIR = np.array([0.3, 0.5, -0.81]) / np.linalg.norm([0.3, 0.5, -0.81])
+
+
 class PanoramaRenderer:
-    """Renders the 36 discretized views (RGB uint8 and depth float32 metres) of points in one scene."""
+    """Renders the 36 discretized views (RGB uint8 and depth float32 metres) of points in one scene.
+
+    One GL context, one ``MjvScene``: the static scene is built once with
+    ``mjv_updateScene``, then each view only moves the GL camera, renders, and
+    reads colour and depth from the same pass (``mjr_readPixels``). The context
+    is bound to the creating thread; use one renderer per process.
+    """
 
     def __init__(self, scene_xml: str | Path, resolution: int = 128, vfov: float = 60.0, depth: bool = False):
         backend = select_backend()
         import mujoco
 
         self._mj = mujoco
+        self._gl = self._con = None
         scene_xml = Path(scene_xml)
         if not scene_xml.is_file():
             raise VlnclError(f"{scene_xml}: scene.xml not found")
@@ -102,59 +114,94 @@ class PanoramaRenderer:
         gl = self.model.vis.global_
         if resolution > min(gl.offwidth, gl.offheight):
             raise VlnclError(f"resolution {resolution} exceeds the scene's offscreen buffer ({gl.offwidth} px)")
+        if not 1.0 <= vfov <= 170.0:
+            raise VlnclError(f"vfov must be in [1, 170] degrees, got {vfov}")
         gl.fovy = float(vfov)
         self.data = mujoco.MjData(self.model)
         mujoco.mj_forward(self.model, self.data)
-        self.resolution, self.vfov, self.want_depth = resolution, vfov, depth
+        self.resolution, self.vfov, self.want_depth, self.backend = resolution, float(vfov), depth, backend
         try:
-            self._rgb = mujoco.Renderer(self.model, resolution, resolution)
-            self._depth = None
-            if depth:
-                self._depth = mujoco.Renderer(self.model, resolution, resolution)
-                self._depth.enable_depth_rendering()
-        except Exception as e:  # context creation failures come as several exception types
-            raise DependencyNotInstalled(
-                f"could not create a MUJOCO_GL={backend} context ({e}). {_GL_HELP.get(backend, '')}"
-            ) from None
-        self._cam = mujoco.MjvCamera()
-        self._cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+            from mujoco.gl_context import GLContext
 
-    def _aim(self, r, pos, forward, up) -> None:
-        r.update_scene(self.data, camera=self._cam)
-        for c in r.scene.camera:
-            c.pos[:] = pos
-            c.forward[:] = forward
-            c.up[:] = up
+            self._gl = GLContext(resolution, resolution)
+            self._gl.make_current()
+            self._con = mujoco.MjrContext(self.model, mujoco.mjtFontScale.mjFONTSCALE_100)
+        except Exception as e:  # context creation fails with several exception types
+            self.close()
+            raise DependencyNotInstalled(
+                f"could not create a MUJOCO_GL={backend} context ({type(e).__name__}: {e}). {_GL_HELP.get(backend, '')}"
+            ) from None
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._con)
+        self._con.readDepthMap = mujoco.mjtDepthMap.mjDEPTH_ZEROFAR
+        self._rect = mujoco.MjrRect(0, 0, resolution, resolution)
+        self._scn = mujoco.MjvScene(self.model, maxgeom=max(1000, 2 * self.model.ngeom))
+        cam = mujoco.MjvCamera()
+        mujoco.mjv_defaultFreeCamera(self.model, cam)
+        mujoco.mjv_updateScene(self.model, self.data, mujoco.MjvOption(), None, cam, mujoco.mjtCatBit.mjCAT_ALL, self._scn)
+        if self._scn.nlight and self.model.vis.headlight.active:
+            self._scn.lights[0].dir[:] = HEADLIGHT_DIR
+        self._rgb_buf = np.empty((resolution, resolution, 3), np.uint8)
+        self._depth_buf = np.empty((resolution, resolution), np.float32)
+        extent = self.model.stat.extent
+        self._near = np.float32(self.model.vis.map.znear * extent)
+        self._far = np.float32(self.model.vis.map.zfar * extent)
+
+    def _to_metres(self, zbuf: np.ndarray) -> np.ndarray:
+        """Reverse-Z depth buffer values -> z-depth in metres (MuJoCo's own conversion for perspective cameras)."""
+        n, f = self._near, self._far
+        c = -(f + n) / (f - n)
+        d = -(np.float32(2) * f * n) / (f - n)
+        c = np.float32(-0.5) * c - np.float32(0.5)
+        d = np.float32(-0.5) * d
+        return (d / (zbuf.astype(np.float64) + c)).astype(np.float32)
 
     def render_view(self, position, heading: float, elevation: float):
         """One view from ``position`` (camera x, y, z): (H, W, 3) uint8 RGB and, if enabled, (H, W) float32 depth."""
+        mj = self._mj
+        if self._con is None:
+            raise RuntimeError("render_view called after close()")
         fwd, up = camera_axes(heading, elevation)
-        pos = np.asarray(position, float)
-        self._aim(self._rgb, pos, fwd, up)
-        rgb = self._rgb.render().copy()
-        depth = None
-        if self._depth is not None:
-            self._aim(self._depth, pos, fwd, up)
-            depth = self._depth.render().astype(np.float32)
-        return rgb, depth
+        for c in self._scn.camera:
+            c.pos[:] = position
+            c.forward[:] = fwd
+            c.up[:] = up
+        self._gl.make_current()
+        mj.mjr_render(self._rect, self._scn, self._con)
+        if self.want_depth:
+            mj.mjr_readPixels(self._rgb_buf, self._depth_buf, self._rect, self._con)
+            return np.flipud(self._rgb_buf).copy(), self._to_metres(np.flipud(self._depth_buf))
+        mj.mjr_readPixels(self._rgb_buf, None, self._rect, self._con)
+        return np.flipud(self._rgb_buf).copy(), None
 
     def render_panorama(self, position):
         """All 36 views: (36, H, W, 3) uint8 RGB, and (36, H, W) float32 depth or None."""
-        rgbs, depths = [], []
+        rgb = np.empty((N_VIEWS, self.resolution, self.resolution, 3), np.uint8)
+        depth = np.empty((N_VIEWS, self.resolution, self.resolution), np.float32) if self.want_depth else None
         for i in range(N_VIEWS):
-            rgb, depth = self.render_view(position, *view_angles(i))
-            rgbs.append(rgb)
-            depths.append(depth)
-        return np.stack(rgbs), (np.stack(depths) if self._depth is not None else None)
+            r, d = self.render_view(position, *view_angles(i))
+            rgb[i] = r
+            if depth is not None:
+                depth[i] = d
+        return rgb, depth
 
     def close(self) -> None:
-        for r in (getattr(self, "_rgb", None), getattr(self, "_depth", None)):
-            if r is not None:
-                r.close()
-        self._rgb = self._depth = None
+        """Free the GL resources (explicitly: OSMesa's finaliser can fail at interpreter exit)."""
+        if self._con is not None and self._gl is not None:
+            self._gl.make_current()
+            self._con.free()
+        self._con = None
+        if self._gl is not None:
+            self._gl.free()
+        self._gl = None
 
     def __enter__(self):
         return self
 
     def __exit__(self, *exc):
         self.close()
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
