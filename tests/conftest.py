@@ -23,3 +23,24 @@ def tiny_dir() -> Path:
     d = ASSETS / "tiny"
     assert (d / "scenes.txt").is_file(), "assets/scenes/tiny is missing: run `vlncl build-scenes --set tiny --out assets/scenes/tiny`"
     return d
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _isolated_cache(tmp_path_factory):
+    """Exported ONNX files go to a per-session folder, not ~/.cache."""
+    import os
+
+    old = os.environ.get("VLNCL_CACHE")
+    os.environ["VLNCL_CACHE"] = str(tmp_path_factory.mktemp("vlncl-cache"))
+    yield
+    if old is None:
+        os.environ.pop("VLNCL_CACHE", None)
+    else:
+        os.environ["VLNCL_CACHE"] = old
+
+
+@pytest.fixture(scope="session")
+def encoder():
+    from vlncl.features.encoders import Encoder
+
+    return Encoder("efficientnet-lite0", backend="onnxruntime", batch_size=72)

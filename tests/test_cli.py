@@ -18,7 +18,7 @@ def run(args, capsys):
 
 
 def test_help_for_every_command(capsys):
-    for cmd in ["build-scenes", "show-scene", "check-scenes"]:
+    for cmd in ["build-scenes", "show-scene", "check-scenes", "render-panorama", "render-features", "merge-features"]:
         with pytest.raises(SystemExit) as e:
             main([cmd, "--help"])
         assert e.value.code == 0
@@ -109,3 +109,32 @@ def test_no_traceback_from_the_console_script(tmp_path):
     assert r.returncode == 2
     assert "Traceback" not in r.stderr and r.stderr.strip().count("\n") == 0
     assert r.stderr.startswith("vlncl: error: unknown scene set 'nope'")
+
+
+def test_render_panorama_cli(tiny_dir, tmp_path, capsys):
+    import cv2
+
+    out = tmp_path / "pano.png"
+    rc, o, _ = run(["render-panorama", "--scenes", str(tiny_dir), "--scene", "tiny00", "--out", str(out),
+                    "--resolution", "48", "--depth", "-q"], capsys)
+    assert rc == 0 and "wrote" in o
+    img = cv2.imread(str(out))
+    assert img.shape == (2 * 3 * 48, 12 * 48, 3) and img.std() > 20
+
+
+def test_render_bad_input(tiny_dir, tmp_path, capsys):
+    rc, _, err = run(["render-panorama", "--scenes", str(tiny_dir), "--scene", "tiny00", "--viewpoint", "nope",
+                      "--out", str(tmp_path / "p.png")], capsys)
+    assert rc == 2 and "unknown viewpoint 'nope' in scene tiny00" in err
+    rc, _, err = run(["render-features", "--scenes", str(tiny_dir), "--out", str(tmp_path / "f.h5"), "--encoder", "vit"], capsys)
+    assert rc == 2 and "unknown encoder 'vit'" in err and "efficientnet-lite0" in err
+
+
+def test_no_gl_backend_message(monkeypatch):
+    from vlncl.errors import DependencyNotInstalled
+    from vlncl.sim import render
+
+    monkeypatch.delenv("MUJOCO_GL", raising=False)
+    monkeypatch.setattr(render, "_try_backend", lambda name: False)
+    with pytest.raises(DependencyNotInstalled, match="apt-get install libosmesa6"):
+        render.select_backend()

@@ -16,8 +16,11 @@ from .errors import VlnclError
 DEFAULT_WORKDIR = "vlncl-work"
 
 
-def _add_common(p: argparse.ArgumentParser) -> None:
+def _add_common(p: argparse.ArgumentParser, preset: bool = False) -> None:
     p.add_argument("--workdir", default=DEFAULT_WORKDIR, help="where caches and outputs go (default: ./vlncl-work)")
+    if preset:
+        p.add_argument("--preset", default="default", choices=["tiny", "default", "paper"],
+                       help="sizes and budgets: tiny (tests, minutes on a CPU), default (CPU benchmark), paper (GPU)")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bars or info logs")
 
 
@@ -91,6 +94,37 @@ def cmd_render_panorama(a: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_render_features(a: argparse.Namespace) -> int:
+    import json
+
+    from .config import features_path, get_preset, scenes_for
+    from .features.encoders import Encoder
+    from .features.extract import render_features
+
+    preset = get_preset(a.preset)
+    scenes = Path(a.scenes) if a.scenes else scenes_for(preset, a.workdir, progress=not a.quiet)
+    res = a.resolution or preset.resolution
+    vfov = a.vfov or preset.vfov
+    if a.out:
+        out = Path(a.out)
+    else:
+        from .features.extract import list_jobs
+
+        out = features_path(a.workdir, list_jobs(scenes)[1], a.encoder, res, vfov)
+    enc = Encoder(a.encoder, backend=a.encoder_backend)
+    summary = render_features(scenes, out, enc, resolution=res, vfov=vfov, workers=a.workers, shard=a.shard,
+                              progress=not a.quiet)
+    print(json.dumps(summary))
+    return 0
+
+
+def cmd_merge_features(a: argparse.Namespace) -> int:
+    from .features.store import merge_stores
+
+    print(f"wrote {merge_stores(a.out, a.inputs)}")
+    return 0
+
+
 def cmd_check_scenes(a: argparse.Namespace) -> int:
     from .scenes import read_scene_ids, scene_dir
     from .scenes.validate import check_scene
@@ -146,6 +180,29 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--depth", action="store_true", help="add a depth grid below the RGB grid")
     _add_common(r)
     r.set_defaults(func=cmd_render_panorama)
+
+    f = sub.add_parser("render-features", help="render every viewpoint's 36 views and encode them into an HDF5 store",
+                       description="Render the 36 views of every viewpoint and store CNN features, "
+                                   "one dataset {scan}_{viewpoint} of shape (36, D) per viewpoint (HAMT/DUET layout). "
+                                   "Resumable and crash-safe; --shard splits the work across machines.")
+    f.add_argument("--scenes", help="scene-set folder (default: the preset's set, built if missing)")
+    f.add_argument("--out", help="output .h5 (default: WORKDIR/features/<set>-<encoder>-r<R>-fov<V>.h5)")
+    f.add_argument("--resolution", type=int, help="pixels per view side (default: the preset's: tiny 64, default 128, paper 224)")
+    f.add_argument("--vfov", type=float, help="vertical field of view in degrees (default 60)")
+    f.add_argument("--encoder", default="efficientnet-lite0", help="encoder name (default efficientnet-lite0)")
+    f.add_argument("--encoder-backend", default="auto", choices=["auto", "torch", "onnxruntime"],
+                   help="auto: ONNX Runtime on a CPU, torch on a GPU")
+    f.add_argument("--workers", type=int, default=1, help="render processes, each with its own GL context (0: render in-process)")
+    f.add_argument("--shard", help="I/N: take every N-th viewpoint starting at I")
+    _add_common(f, preset=True)
+    f.set_defaults(func=cmd_render_features)
+
+    m = sub.add_parser("merge-features", help="merge shard stores made with the same settings",
+                       description="Merge feature stores made with --shard into one store.")
+    m.add_argument("--out", required=True, help="output .h5")
+    m.add_argument("inputs", nargs="+", help="shard stores")
+    _add_common(m)
+    m.set_defaults(func=cmd_merge_features)
 
     c = sub.add_parser("check-scenes", help="check scenes: compile, graph, viewpoints on floor, free edges",
                        description="Re-check every scene of a folder from its files; exit 1 if any check fails.")

@@ -1,6 +1,7 @@
 """Scenes: procedural houses (or a user's mesh) -> trimesh meshes -> MJCF + viewpoint graph.
 
-Public entry points:
+Public entry points (imported lazily, so that light users such as render
+workers do not pay for trimesh and shapely):
 
 * :func:`build_set` - build a registered, versioned scene set (``tiny``, ``default``);
 * :func:`build_from_mesh` - turn any mesh trimesh loads into a scene;
@@ -8,13 +9,19 @@ Public entry points:
 * :func:`load_graph` - read a Matterport-format ``connectivity.json`` into a networkx graph.
 """
 
-from .connectivity import load_connectivity, load_graph
-from .folder import read_scene_ids, scene_dir
-from .from_mesh import build_from_mesh
-from .sets import build_set, get_set, registered_sets
-from .show import draw_map
+import importlib
 
-__all__ = [
-    "build_from_mesh", "build_set", "draw_map", "get_set", "load_connectivity", "load_graph",
-    "read_scene_ids", "registered_sets", "scene_dir",
-]
+_EXPORTS = {
+    "load_connectivity": "connectivity", "load_graph": "connectivity", "connectivity_files": "connectivity",
+    "read_scene_ids": "folder", "scene_dir": "folder",
+    "build_from_mesh": "from_mesh",
+    "build_set": "sets", "get_set": "sets", "registered_sets": "sets",
+    "draw_map": "show",
+}
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name):
+    if name in _EXPORTS:
+        return getattr(importlib.import_module(f".{_EXPORTS[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -21,10 +21,10 @@ from pathlib import Path
 import numpy as np
 from shapely.geometry import Point
 
-from ..errors import VlnclError
 from ..io import atomic_write_bytes, atomic_write_json, atomic_write_text
 from . import furniture as F
 from .connectivity import make_entries
+from .folder import check_scene_id  # noqa: F401  (re-exported for older imports)
 from .graph import CAMERA_HEIGHT, RayCaster, bridge_components, connect, greedy_viewpoints, largest_component
 from .layout import House, generate_house
 from .materials import Finish, encode_png, floor_finish, wall_finish
@@ -290,15 +290,3 @@ def _semantics(params, house, floors, walls, placed, ids, cams, rooms_of, doors_
         "objects": objects,
         "viewpoints": viewpoints,
     }
-
-
-def check_scene_id(scene_id: str) -> str:
-    """Refuse ids that are empty, contain path separators or would escape the output folder."""
-    import re
-
-    if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9.-]{0,63}", scene_id or "") or ".." in scene_id:
-        raise VlnclError(
-            f"invalid scene id {scene_id!r}: use 1-64 letters, digits, '-' or '.', starting with a letter or digit "
-            "(no '/', '_' or '..'; '_' separates scan and viewpoint in feature stores)"
-        )
-    return scene_id

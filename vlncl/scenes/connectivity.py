@@ -107,3 +107,22 @@ def graph_from_entries(entries: list[dict]) -> nx.Graph:
 def load_graph(path: str | Path) -> nx.Graph:
     """Read a connectivity file straight into its navigation graph."""
     return graph_from_entries(load_connectivity(path))
+
+
+def connectivity_files(root: str | Path) -> dict[str, Path]:
+    """The connectivity file of every scan under ``root``, by scan id.
+
+    Two layouts are accepted:
+
+    * a vlncl scene-set folder: ``root/scenes.txt`` and ``root/<scan>/connectivity.json``;
+    * Matterport3DSimulator's: ``root/scans.txt`` and ``root/<scan>_connectivity.json``.
+    """
+    root = Path(root)
+    if (root / "scenes.txt").is_file():
+        return {s: root / s / "connectivity.json" for s in (root / "scenes.txt").read_text().split()}
+    if (root / "scans.txt").is_file():
+        return {s: root / f"{s}_connectivity.json" for s in (root / "scans.txt").read_text().split()}
+    found = {p.name[: -len("_connectivity.json")]: p for p in sorted(root.glob("*_connectivity.json"))}
+    if found:
+        return found
+    raise VlnclError(f"{root}: no scenes.txt, scans.txt or *_connectivity.json files (expected a scene-set or Matterport connectivity folder)")

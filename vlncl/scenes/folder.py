@@ -5,7 +5,18 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import VlnclError
-from .builder import check_scene_id
+
+
+def check_scene_id(scene_id: str) -> str:
+    """Refuse ids that are empty, contain path separators or would escape the output folder."""
+    import re
+
+    if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9.-]{0,63}", scene_id or "") or ".." in scene_id:
+        raise VlnclError(
+            f"invalid scene id {scene_id!r}: use 1-64 letters, digits, '-' or '.', starting with a letter or digit "
+            "(no '/', '_' or '..'; '_' separates scan and viewpoint in feature stores)"
+        )
+    return scene_id
 
 
 def read_scene_ids(scenes_dir: str | Path) -> list[str]:

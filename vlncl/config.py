@@ -1,0 +1,62 @@
+"""Presets and work-folder paths shared by the long commands.
+
+``--preset`` picks sizes and budgets: ``tiny`` runs on the committed tiny scene
+set with small images in a minute or two on a CPU (tests and smoke runs);
+``default`` is the CPU benchmark; ``paper`` is GPU-sized. Everything a command
+makes goes under ``--workdir`` in a path keyed by what affects it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from .errors import VlnclError
+
+REPO_ASSETS = Path(__file__).resolve().parents[1] / "assets" / "scenes"
+
+
+@dataclass(frozen=True)
+class Preset:
+    """Sizes of one preset."""
+
+    name: str
+    scene_set: str  # registered scene set
+    resolution: int  # rendered view size, pixels
+    vfov: float = 60.0  # degrees
+
+
+PRESETS = {
+    "tiny": Preset("tiny", "tiny", 64),
+    "default": Preset("default", "default", 128),
+    "paper": Preset("paper", "default", 224),
+}
+
+
+def get_preset(name: str) -> Preset:
+    try:
+        return PRESETS[name]
+    except KeyError:
+        raise VlnclError(f"unknown preset {name!r}; known presets: {', '.join(PRESETS)}") from None
+
+
+def scenes_for(preset: Preset, workdir: str | Path, progress: bool = True) -> Path:
+    """The scene-set folder of a preset, built into the work folder if it is missing.
+
+    The committed tiny set is used as it is when this is a source checkout.
+    """
+    from .scenes.sets import build_set, get_set
+
+    s = get_set(preset.scene_set)
+    committed = REPO_ASSETS / preset.scene_set
+    if (committed / "scene_set.json").is_file() and s.version in (committed / "scene_set.json").read_text():
+        return committed
+    out = Path(workdir) / "scenes" / f"{s.version}-seed{s.seed}"
+    if not (out / "scenes.txt").is_file():
+        build_set(preset.scene_set, out, progress=progress, workers=2)
+    return out
+
+
+def features_path(workdir: str | Path, scene_set: str, encoder: str, resolution: int, vfov: float) -> Path:
+    """Default feature-store path, keyed by everything that changes the features."""
+    return Path(workdir) / "features" / f"{scene_set}-{encoder}-r{resolution}-fov{vfov:g}.h5"

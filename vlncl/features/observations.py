@@ -1,0 +1,99 @@
+"""Observation providers: what the agent reads at a viewpoint, a (36, D) float32 feature array.
+
+The agent never touches MuJoCo: it asks a provider. :class:`StoreObservations`
+reads the HDF5 store; :class:`LiveObservations` renders the panorama on demand
+and encodes it (memoised), for ``--observations live``. Both give the same
+features up to the store's float16 rounding.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+
+from ..errors import VlnclError
+
+
+class ObservationProvider(Protocol):
+    dim: int
+
+    def features(self, scan: str, viewpoint: str) -> np.ndarray:
+        """(36, D) float32 features of one viewpoint."""
+
+
+class StoreObservations:
+    """Features from an HDF5 store (checked against the expected settings, if given)."""
+
+    def __init__(self, path: str | Path, expect: dict | None = None):
+        from .store import FeatureStore
+
+        self.store = FeatureStore(path, expect)
+        self.dim = self.store.dim
+
+    def features(self, scan: str, viewpoint: str) -> np.ndarray:
+        return self.store.get(scan, viewpoint)
+
+    def close(self) -> None:
+        self.store.close()
+
+
+class LiveObservations:
+    """Render and encode on demand; results are memoised (LRU of ``cache_size`` viewpoints).
+
+    Args:
+        scenes_dir: a scene-set folder.
+        encoder: a :class:`vlncl.features.encoders.Encoder`.
+        resolution, vfov: as for ``render-features`` (use the same values as the store you compare with).
+    """
+
+    def __init__(self, scenes_dir: str | Path, encoder, resolution: int = 128, vfov: float = 60.0, cache_size: int = 4096):
+        import json
+
+        self.scenes_dir = Path(scenes_dir)
+        self.encoder, self.resolution, self.vfov = encoder, resolution, vfov
+        self.dim = encoder.dim
+        self._cache: OrderedDict = OrderedDict()
+        self._cache_size = cache_size
+        self._renderer = None
+        self._scan = None
+        self._positions: dict[str, dict[str, list[float]]] = {}
+        self._json = json
+
+    def _position(self, scan: str, viewpoint: str):
+        if scan not in self._positions:
+            p = self.scenes_dir / scan / "scene.json"
+            if not p.is_file():
+                raise VlnclError(f"{p}: not found (unknown scan {scan!r} for live observations)")
+            self._positions[scan] = {v["id"]: v["position"] for v in self._json.loads(p.read_text())["viewpoints"]}
+        try:
+            return self._positions[scan][viewpoint]
+        except KeyError:
+            raise VlnclError(f"unknown viewpoint {viewpoint!r} in scan {scan}") from None
+
+    def features(self, scan: str, viewpoint: str) -> np.ndarray:
+        k = (scan, viewpoint)
+        if k in self._cache:
+            self._cache.move_to_end(k)
+            return self._cache[k]
+        pos = self._position(scan, viewpoint)
+        if scan != self._scan:
+            from ..sim.render import PanoramaRenderer
+
+            if self._renderer is not None:
+                self._renderer.close()
+            self._renderer = PanoramaRenderer(self.scenes_dir / scan / "scene.xml", self.resolution, self.vfov)
+            self._scan = scan
+        rgb, _ = self._renderer.render_panorama(pos)
+        f = self.encoder.encode(rgb)
+        self._cache[k] = f
+        if len(self._cache) > self._cache_size:
+            self._cache.popitem(last=False)
+        return f
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
