@@ -192,7 +192,7 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--encoder", default="efficientnet-lite0", help="encoder name (default efficientnet-lite0)")
     f.add_argument("--encoder-backend", default="auto", choices=["auto", "torch", "onnxruntime"],
                    help="auto: ONNX Runtime on a CPU, torch on a GPU")
-    f.add_argument("--workers", type=int, default=1, help="render processes, each with its own GL context (0: render in-process)")
+    f.add_argument("--workers", type=int, default=2, help="render processes, each with its own GL context (0: render in-process; default 2)")
     f.add_argument("--shard", help="I/N: take every N-th viewpoint starting at I")
     _add_common(f, preset=True)
     f.set_defaults(func=cmd_render_features)

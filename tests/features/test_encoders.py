@@ -54,3 +54,13 @@ def test_bad_input_and_backend():
         preprocess(np.zeros((2, 8, 8), np.uint8))
     with pytest.raises(VlnclError, match="unknown encoder backend"):
         Encoder(backend="tensorrt")
+
+
+def test_in_graph_normalisation_matches_reference(encoder):
+    """The model normalises uint8 input itself; it must equal ImageNet normalisation done in numpy."""
+    import torch
+
+    imgs = _images(4, 64, seed=3)
+    with torch.inference_mode():
+        ref = encoder.core(torch.from_numpy(preprocess(imgs))).numpy()
+    assert np.abs(encoder.encode(imgs) - ref).max() < 1e-3 * max(1.0, np.abs(ref).max())

@@ -6,8 +6,8 @@
 * ``resnet18`` / ``resnet50``: torchvision models with a local weights file
   (``VLNCL_RESNET_WEIGHTS`` or ``weights=``); the 512-d / 2048-d pooled features.
 
-Every encoder takes ImageNet normalisation and runs batched under
-``torch.inference_mode()``. Backends: ``torch`` (eager) or ``onnxruntime``; the
+Every encoder takes ImageNet normalisation (applied inside the model, which
+takes uint8 NHWC) and runs batched under ``torch.inference_mode()``. Backends: ``torch`` (eager) or ``onnxruntime``; the
 ONNX file is exported once, on first use, and cached under a name keyed by the
 hash of the weights. ``auto`` picks ONNX Runtime on a CPU and torch on a GPU.
 """
@@ -43,13 +43,40 @@ def file_sha256(path: Path, n: int = 16) -> str:
     return h.hexdigest()[:n]
 
 
+def check_images(images: np.ndarray) -> np.ndarray:
+    if not isinstance(images, np.ndarray) or images.dtype != np.uint8 or images.ndim != 4 or images.shape[-1] != 3:
+        shape = getattr(images, "shape", None)
+        raise VlnclError(f"encoder input must be uint8 images of shape (N, H, W, 3), got {getattr(images, 'dtype', type(images))} {shape}")
+    return np.ascontiguousarray(images)
+
+
 def preprocess(images: np.ndarray) -> np.ndarray:
-    """uint8 (N, H, W, 3) -> float32 (N, 3, H, W), ImageNet-normalised."""
-    if images.dtype != np.uint8 or images.ndim != 4 or images.shape[-1] != 3:
-        raise VlnclError(f"encoder input must be uint8 images of shape (N, H, W, 3), got {images.dtype} {images.shape}")
-    x = images.astype(np.float32) * (1.0 / 255.0)
+    """uint8 (N, H, W, 3) -> float32 (N, 3, H, W), ImageNet-normalised (the reference; the models do this in-graph)."""
+    x = check_images(images).astype(np.float32) * (1.0 / 255.0)
     x = (x - IMAGENET_MEAN) / IMAGENET_STD
     return np.ascontiguousarray(x.transpose(0, 3, 1, 2))
+
+
+def _with_preprocess(core):
+    """Prepend ImageNet normalisation to a model, so it takes uint8 (N, H, W, 3).
+
+    Doing it inside the graph lets ONNX Runtime (or torch) run it multi-threaded
+    in one fused pass instead of several numpy passes over the batch.
+    """
+    import torch
+
+    class Normalised(torch.nn.Module):
+        def __init__(self, net):
+            super().__init__()
+            self.net = net
+            self.register_buffer("scale", torch.from_numpy(1.0 / (255.0 * IMAGENET_STD)).view(1, 3, 1, 1))
+            self.register_buffer("bias", torch.from_numpy(-IMAGENET_MEAN / IMAGENET_STD).view(1, 3, 1, 1))
+
+        def forward(self, images):  # (N, H, W, 3) uint8 -> (N, D)
+            x = images.permute(0, 3, 1, 2).float() * self.scale + self.bias
+            return self.net(x)
+
+    return Normalised(core).eval()
 
 
 @dataclass
@@ -181,8 +208,9 @@ class Encoder:
         self.backend = backend
         if threads:
             torch.set_num_threads(threads)
-        self.module, self.weights = self.spec.build()
+        self.core, self.weights = self.spec.build()  # float (N, 3, H, W) normalised -> (N, D)
         self.weights_hash = file_sha256(self.weights)
+        self.module = _with_preprocess(self.core)  # uint8 (N, H, W, 3) -> (N, D)
         if backend == "torch":
             self.module = self.module.to(self.device).to(memory_format=torch.channels_last)
             self._run = self._run_torch
@@ -192,7 +220,7 @@ class Encoder:
 
     # ONNX export, cached by weights hash and exporter version
     def onnx_path(self) -> Path:
-        return cache_dir() / "encoders" / f"{self.name}-{self.weights_hash}.onnx"
+        return cache_dir() / "encoders" / f"{self.name}-{self.weights_hash}-u8nhwc.onnx"
 
     def _ort_session(self, threads):
         try:
@@ -215,13 +243,13 @@ class Encoder:
 
         import warnings
 
-        x = torch.zeros(2, 3, 64, 64)
+        x = torch.zeros(2, 64, 64, 3, dtype=torch.uint8)
         buf = io.BytesIO()
         with torch.inference_mode(), warnings.catch_warnings():
             warnings.simplefilter("ignore")  # the TorchScript exporter's deprecation and shape-inference notes
             torch.onnx.export(
                 self.module, (x,), buf, input_names=["images"], output_names=["features"], opset_version=17,
-                dynamic_axes={"images": {0: "n", 2: "h", 3: "w"}, "features": {0: "n"}}, dynamo=False,
+                dynamic_axes={"images": {0: "n", 1: "h", 2: "w"}, "features": {0: "n"}}, dynamo=False,
             )
         atomic_write_bytes(path, buf.getvalue())
 
@@ -229,15 +257,14 @@ class Encoder:
         import torch
 
         with torch.inference_mode():
-            t = torch.from_numpy(x).to(self.device).contiguous(memory_format=torch.channels_last)
-            return self.module(t).float().cpu().numpy()
+            return self.module(torch.from_numpy(x).to(self.device)).float().cpu().numpy()
 
     def _run_ort(self, x: np.ndarray) -> np.ndarray:
         return self._session.run(None, {"images": x})[0]
 
     def encode(self, images: np.ndarray) -> np.ndarray:
         """uint8 (N, H, W, 3) -> float32 (N, D), in batches of ``batch_size``."""
-        x = preprocess(images)
+        x = check_images(images)
         out = np.empty((len(x), self.dim), np.float32)
         for i in range(0, len(x), self.batch_size):
             out[i : i + self.batch_size] = self._run(x[i : i + self.batch_size])
