@@ -6,16 +6,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-ASSETS = ROOT / "assets" / "scenes"
-
-
-def committed_scene_dirs() -> list[Path]:
-    """Every scene of every committed set (assets/scenes/<set>/scenes.txt)."""
-    out = []
-    for listing in sorted(ASSETS.glob("*/scenes.txt")):
-        out += [listing.parent / sid for sid in listing.read_text().split()]
-    return out
+from helpers import ASSETS
 
 
 @pytest.fixture(scope="session")
@@ -44,3 +35,13 @@ def encoder():
     from vlncl.features.encoders import Encoder
 
     return Encoder("efficientnet-lite0", backend="onnxruntime", batch_size=72)
+
+
+@pytest.fixture(scope="session")
+def tiny_data(tmp_path_factory, tiny_dir):
+    """Episodes of the tiny set (tiny preset), generated once per session."""
+    from vlncl.data.episodes import EpisodeConfig, make_episodes
+
+    out = tmp_path_factory.mktemp("data") / "tiny"
+    make_episodes(tiny_dir, out, EpisodeConfig.for_preset("tiny"), progress=False)
+    return out

@@ -125,6 +125,30 @@ def cmd_merge_features(a: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_make_episodes(a: argparse.Namespace) -> int:
+    from .config import get_preset, scenes_for
+    from .data.episodes import EpisodeConfig, make_episodes
+
+    preset = get_preset(a.preset)
+    scenes = Path(a.scenes) if a.scenes else scenes_for(preset, a.workdir, progress=not a.quiet)
+    cfg = EpisodeConfig.for_preset(a.preset, seed=a.seed)
+    out = Path(a.out) if a.out else Path(a.workdir) / "data" / f"{Path(scenes).name}-{a.preset}-seed{a.seed}"
+    make_episodes(scenes, out, cfg, progress=not a.quiet)
+    print(f"wrote {out}")
+    return 0
+
+
+def cmd_dataset_stats(a: argparse.Namespace) -> int:
+    from .data.stats import dataset_stats, draw_histograms, format_stats
+
+    st = dataset_stats(a.data)
+    print(format_stats(st))
+    out = Path(a.out) if a.out else Path(a.data) / "stats.png"
+    draw_histograms(st, out)
+    print(f"histograms: {out}")
+    return 0
+
+
 def cmd_check_scenes(a: argparse.Namespace) -> int:
     from .scenes import read_scene_ids, scene_dir
     from .scenes.validate import check_scene
@@ -203,6 +227,23 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("inputs", nargs="+", help="shard stores")
     _add_common(m)
     m.set_defaults(func=cmd_merge_features)
+
+    e = sub.add_parser("make-episodes", help="sample R2R-style episodes with generated instructions, per split",
+                       description="Sample shortest-path episodes on every scene, generate three grounded instructions "
+                                   "per path, and write DATA/R2R_<split>.json plus the train vocabulary.")
+    e.add_argument("--scenes", help="scene-set folder (default: the preset's set, built if missing)")
+    e.add_argument("--out", help="output folder DATA (default: WORKDIR/data/<scenes>-<preset>-seed<N>)")
+    e.add_argument("--seed", type=int, default=0, help="episode seed (default 0)")
+    _add_common(e, preset=True)
+    e.set_defaults(func=cmd_make_episodes)
+
+    d = sub.add_parser("dataset-stats", help="per-split statistics of an episode folder, and a histogram PNG",
+                       description="Episodes, scenes, mean path length (edges, metres), mean instruction length, "
+                                   "vocabulary size and the share of <unk> words, per split.")
+    d.add_argument("data", help="episode folder made by make-episodes")
+    d.add_argument("--out", help="histogram PNG (default: DATA/stats.png)")
+    _add_common(d)
+    d.set_defaults(func=cmd_dataset_stats)
 
     c = sub.add_parser("check-scenes", help="check scenes: compile, graph, viewpoints on floor, free edges",
                        description="Re-check every scene of a folder from its files; exit 1 if any check fails.")

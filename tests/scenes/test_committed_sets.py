@@ -13,7 +13,7 @@ import networkx as nx
 import numpy as np
 import pytest
 
-from conftest import committed_scene_dirs
+from helpers import committed_scene_dirs
 from vlncl.scenes.connectivity import load_connectivity, load_graph
 from vlncl.scenes.mjcf import compile_with_warnings
 from vlncl.scenes.validate import check_geometry, check_graph, check_schema, check_scene

@@ -8,7 +8,7 @@ import os
 import numpy as np
 import pytest
 
-from conftest import committed_scene_dirs
+from helpers import committed_scene_dirs
 from golden import GOLDEN, render_golden
 from vlncl.sim.render import PanoramaRenderer, view_angles
 

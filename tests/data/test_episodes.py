@@ -1,0 +1,214 @@
+"""Episodes: shortest paths over real edges, scene-level splits, determinism, and instructions that are true.
+
+``test_every_instruction_is_true`` re-derives every claim an instruction makes
+(rooms, objects, sides, turns, doorways, the stop) from the scene files with
+its own arithmetic, and checks that the text names no room or object beyond
+what it claims.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+
+import networkx as nx
+import numpy as np
+import pytest
+
+from vlncl.data.episodes import SPLITS, EpisodeConfig, make_episodes
+from vlncl.data.instructions import object_name, room_name
+from vlncl.scenes import load_graph
+from vlncl.scenes.furniture import CATALOGUE
+from vlncl.scenes.layout import ROOM_TYPES
+
+
+def _load(d, sp):
+    return json.loads((d / f"R2R_{sp}.json").read_text())
+
+
+def test_every_split_written_with_r2r_fields(tiny_data):
+    for sp in SPLITS:
+        eps = _load(tiny_data, sp)
+        assert eps, sp
+        for e in eps:
+            assert {"path_id", "scan", "path", "heading", "distance", "instructions"} <= set(e)
+            assert len(e["instructions"]) == 3 and 0 <= e["heading"] < 2 * math.pi
+    assert (tiny_data / "vocab.txt").read_text().splitlines()[:4] == ["<pad>", "<unk>", "<cls>", "<sep>"]
+
+
+def test_paths_are_shortest_over_real_edges(tiny_data, tiny_dir):
+    cfg = EpisodeConfig.for_preset("tiny")
+    seen = set()
+    for sp in SPLITS:
+        for e in _load(tiny_data, sp):
+            g = load_graph(tiny_dir / e["scan"] / "connectivity.json")
+            p = e["path"]
+            assert all(g.has_edge(a, b) for a, b in zip(p, p[1:]))
+            length = nx.path_weight(g, p, weight="weight")
+            assert length == pytest.approx(nx.shortest_path_length(g, p[0], p[-1], weight="weight"), abs=1e-6)
+            assert e["distance"] == pytest.approx(length, abs=1e-3)
+            assert cfg.min_edges <= len(p) - 1 <= cfg.max_edges and cfg.min_length <= length <= cfg.max_length
+            key = tuple(p) if p[0] < p[-1] else tuple(reversed(p))
+            assert key not in seen, "duplicate path"
+            seen.add(key)
+
+
+def test_scene_level_splits(tiny_data, tiny_dir):
+    info = json.loads((tiny_dir / "scene_set.json").read_text())["splits"]
+    scans = {sp: {e["scan"] for e in _load(tiny_data, sp)} for sp in SPLITS}
+    assert scans["train"] <= set(info["seen"]) and scans["val_seen"] <= set(info["seen"])
+    assert scans["val_unseen"] == set(info["val_unseen"]) and scans["test_unseen"] == set(info["test_unseen"])
+    assert not (scans["val_unseen"] | scans["test_unseen"]) & (scans["train"] | scans["val_seen"])
+    tr = {tuple(e["path"]) for e in _load(tiny_data, "train")}
+    assert not tr & {tuple(e["path"]) for e in _load(tiny_data, "val_seen")}
+
+
+def test_same_seed_same_files(tiny_data, tiny_dir, tmp_path):
+    again = make_episodes(tiny_dir, tmp_path / "again", EpisodeConfig.for_preset("tiny"), progress=False)
+    for f in sorted(p.name for p in tiny_data.iterdir() if p.suffix in (".json", ".txt") and p.name != "episodes.json"):
+        assert (again / f).read_bytes() == (tiny_data / f).read_bytes(), f
+    other = make_episodes(tiny_dir, tmp_path / "other", EpisodeConfig.for_preset("tiny", seed=5), progress=False)
+    assert (other / "R2R_train.json").read_bytes() != (tiny_data / "R2R_train.json").read_bytes()
+
+
+def test_three_different_instructions_of_r2r_length(tiny_data):
+    lengths = []
+    for sp in SPLITS:
+        for e in _load(tiny_data, sp):
+            assert len(set(e["instructions"])) == 3
+            lengths += [len(t.split()) for t in e["instructions"]]
+    assert 15 <= min(lengths) and max(lengths) <= 40
+    assert 22 <= np.mean(lengths) <= 32
+
+
+# --------------------------------------------------------------------------- truth
+
+def _heading(p, q):
+    return math.degrees(math.atan2(q[0] - p[0], q[1] - p[1]))
+
+
+def _wrap(a):
+    return (a + 180.0) % 360.0 - 180.0
+
+
+def _turn_ok(claim, delta):
+    a = abs(delta)
+    return {
+        "straight": a < 20, "around": a > 135,
+        "left": -135 <= delta <= -55, "right": 55 <= delta <= 135,
+        "slight left": -55 < delta <= -20, "slight right": 20 <= delta < 55,
+    }[claim]
+
+
+def _phrases():
+    cats = {object_name(CATALOGUE[n](np.random.default_rng(0)).category) for n in CATALOGUE}
+    rooms = {room_name(t) for t in ROOM_TYPES}
+    return sorted(cats | rooms, key=len, reverse=True), cats, rooms
+
+
+def _check_episode(e, scene, phrases, cats, room_words) -> int:
+    """Assert every claim of every instruction of episode ``e``; returns the number of claims checked."""
+    n_claims = 0
+    vps = {v["id"]: v for v in scene["viewpoints"]}
+    objs = {o["id"]: o for o in scene["objects"]}
+    rtype = {r["id"]: r["type"] for r in scene["rooms"]}
+    doors = {d["id"]: d for d in scene["doors"]}
+    p = e["path"]
+    pos = [np.array(vps[v]["position"]) for v in p]
+
+    def rooms_of(v):
+        return set(doors[vps[v]["door"]]["rooms"]) if "door" in vps[v] else {vps[v]["room"]}
+
+    on_path = set().union(*(rooms_of(v) for v in p))
+    for text, claims in zip(e["instructions"], e["grounding"]):
+        named_rooms, named_cats = set(), set()
+        for c in claims:
+            n_claims += 1
+            k = c["kind"]
+            if k in ("room", "stop_room"):
+                assert c["room"] in on_path, (text, c)
+                named_rooms.add(room_name(rtype[c["room"]]))
+                if k == "stop_room":
+                    assert c["room"] in rooms_of(p[-1])
+            elif k == "object":
+                o = objs[c["object"]]
+                assert o["room"] in on_path, (text, c)
+                named_cats.add(object_name(o["category"]))
+            elif k == "stop_object":
+                o = objs[c["object"]]
+                assert o["room"] in rooms_of(p[-1]) and np.hypot(*(np.array(o["position"][:2]) - pos[-1][:2])) <= 2.5
+                same = [x for x in scene["objects"] if x["room"] == o["room"] and x["category"] == o["category"]]
+                assert len(same) == 1, "stop object must be unambiguous in its room"
+            elif k == "side":
+                o = objs[c["object"]]
+                a, b = pos[c["edge"]], pos[c["edge"] + 1]
+                cross = (b[0] - a[0]) * (o["position"][1] - a[1]) - (b[1] - a[1]) * (o["position"][0] - a[0])
+                assert ("left" if cross > 0 else "right") == c["side"], (text, c)
+                v, w = b[:2] - a[:2], np.array(o["position"][:2]) - a[:2]
+                t = np.clip(w @ v / (v @ v), 0, 1)
+                assert np.linalg.norm(w - t * v) <= 1.6 + 1e-6
+            elif k == "turn":
+                j = c["node"]
+                delta = _wrap(_heading(pos[j], pos[j + 1]) - _heading(pos[j - 1], pos[j]))
+                assert _turn_ok(c["turn"], delta), (text, c, delta)
+            elif k == "initial_turn":
+                delta = _wrap(_heading(pos[0], pos[1]) - math.degrees(e["heading"]))
+                assert _turn_ok(c["turn"], delta), (text, c, delta)
+            elif k == "door":
+                assert "door" in vps[p[c["node"]]], (text, c)
+            elif k == "door_side":
+                h = e["heading"]
+                a, ahead, dpos = pos[0], pos[0] + np.array([math.sin(h), math.cos(h), 0]), pos[c["node"]]
+                cross = (ahead[0] - a[0]) * (dpos[1] - a[1]) - (ahead[1] - a[1]) * (dpos[0] - a[0])
+                assert ("left" if cross > 0 else "right") == c["side"]
+            else:
+                raise AssertionError(f"unknown claim kind {k}")
+        # The text names no room or object beyond its claims (longest phrases first: 'office chair' before 'chair').
+        rest = text.lower()
+        for ph in phrases:
+            if re.search(rf"\b{re.escape(ph)}\b", rest):
+                assert ph in named_rooms or ph in named_cats, (text, ph)
+                rest = re.sub(rf"\b{re.escape(ph)}\b", " ", rest)
+        for w in ("left", "right"):
+            if w in text.lower():
+                assert any(c.get("side") == w or w in str(c.get("turn", "")) for c in claims), (text, w)
+    return n_claims
+
+
+def test_every_instruction_is_true(tiny_data, tiny_dir):
+    ph = _phrases()
+    n = 0
+    for sp in SPLITS:
+        for e in _load(tiny_data, sp):
+            n += _check_episode(e, json.loads((tiny_dir / e["scan"] / "scene.json").read_text()), *ph)
+    assert n > 500
+
+
+def test_truth_check_catches_false_claims(tiny_data, tiny_dir):
+    """Flip a turn, a side and a room: the checker must object to each."""
+    import copy
+
+    ph = _phrases()
+    eps = _load(tiny_data, "train")
+    scene_of = lambda e: json.loads((tiny_dir / e["scan"] / "scene.json").read_text())  # noqa: E731
+    flips = {"left": "right", "right": "left", "straight": "around", "around": "straight",
+             "slight left": "right", "slight right": "left"}
+    caught = {"turn": 0, "side": 0, "text": 0}
+    for e in eps:
+        for i, claims in enumerate(e["grounding"]):
+            for j, c in enumerate(claims):
+                if c["kind"] in ("turn", "side") and not caught[c["kind"]]:
+                    bad = copy.deepcopy(e)
+                    key = "turn" if c["kind"] == "turn" else "side"
+                    bad["grounding"][i][j][key] = flips[c[key]]
+                    with pytest.raises(AssertionError):
+                        _check_episode(bad, scene_of(e), *ph)
+                    caught[c["kind"]] += 1
+        if not caught["text"]:
+            bad = copy.deepcopy(e)
+            bad["instructions"][0] += " Then walk to the washing machine."
+            with pytest.raises(AssertionError):
+                _check_episode(bad, scene_of(e), *ph)
+            caught["text"] += 1
+    assert all(caught.values()), caught

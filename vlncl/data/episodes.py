@@ -1,0 +1,140 @@
+"""R2R-style episodes: sampled shortest paths with generated instructions, written per split.
+
+Splits follow the scene set's recorded assignment:
+
+* ``train`` and ``val_seen``: paths in the ``seen`` scenes, disjoint from each other;
+* ``val_unseen``: the ``val_unseen`` scenes, never used in training;
+* ``test_unseen``: the ``test_unseen`` scenes, scored only at the end.
+
+A path is the shortest path between two room viewpoints, R2R-like in size
+(4-7 edges and 5-20 m by default). Start headings are uniform. A path and its
+reverse count as duplicates; only one is kept.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import networkx as nx
+import numpy as np
+
+from ..errors import VlnclError
+from ..io import atomic_write_json, staging_dir
+from ..scenes.connectivity import load_graph
+from ..scenes.folder import read_scene_ids
+from .describe import SceneIndex, describe_path
+from .instructions import generate
+from .tokenizer import Tokenizer
+
+SPLITS = ("train", "val_seen", "val_unseen", "test_unseen")
+
+
+@dataclass
+class EpisodeConfig:
+    """Sizes of the generated benchmark (defaults keep the whole benchmark runnable on a 2-core CPU)."""
+
+    train_per_scene: int = 60  # train paths per seen scene
+    val_seen_per_scene: int = 12  # val_seen paths per seen scene (disjoint from train)
+    unseen_per_scene: int = 40  # paths per val_unseen / test_unseen scene
+    min_edges: int = 4
+    max_edges: int = 7
+    min_length: float = 5.0  # metres
+    max_length: float = 20.0
+    instructions_per_path: int = 3
+    max_instruction_length: int = 80  # tokenizer max length, ids
+    seed: int = 0
+
+    @classmethod
+    def for_preset(cls, preset: str, seed: int = 0) -> "EpisodeConfig":
+        if preset == "tiny":
+            return cls(train_per_scene=30, val_seen_per_scene=8, unseen_per_scene=20, min_edges=3, min_length=4.0, seed=seed)
+        return cls(seed=seed)
+
+
+def candidate_paths(graph: nx.Graph, room_vps: set[str], cfg: EpisodeConfig) -> list[list[str]]:
+    """Every shortest path between two room viewpoints that is R2R-sized; a path or its reverse, not both."""
+    out, seen = [], set()
+    for s, paths in sorted(nx.all_pairs_dijkstra_path(graph, weight="weight")):
+        if s not in room_vps:
+            continue
+        for g in sorted(paths):
+            p = paths[g]
+            if g not in room_vps or g == s or not cfg.min_edges <= len(p) - 1 <= cfg.max_edges:
+                continue
+            length = nx.path_weight(graph, p, weight="weight")
+            if not cfg.min_length <= length <= cfg.max_length:
+                continue
+            k = tuple(p) if p[0] < p[-1] else tuple(reversed(p))
+            if k in seen:
+                continue
+            seen.add(k)
+            out.append(p)
+    return out
+
+
+def make_episode(scan: str, path: list[str], graph: nx.Graph, idx: SceneIndex, rng: np.random.Generator,
+                 path_id: int, n_instr: int) -> dict:
+    heading = float(rng.uniform(0, 2 * math.pi))
+    d = describe_path(idx, path, heading)
+    instrs = generate(idx, d, rng, n_instr)
+    return {
+        "path_id": path_id,
+        "scan": scan,
+        "path": list(path),
+        "heading": round(heading, 4),
+        "distance": round(float(nx.path_weight(graph, path, weight="weight")), 3),
+        "instructions": [i.text for i in instrs],
+        # Extra fields (allowed by the R2R format): the semantics each instruction was generated from.
+        "instruction_styles": [i.style for i in instrs],
+        "grounding": [i.claims for i in instrs],
+        "rooms": [r for r, _, _ in d.segments],
+    }
+
+
+def make_episodes(scenes_dir: str | Path, out: str | Path, cfg: EpisodeConfig | None = None, progress: bool = True) -> Path:
+    """Write ``out/R2R_{split}.json``, ``out/vocab.txt`` and ``out/episodes.json`` (the config) for a scene set."""
+    cfg = cfg or EpisodeConfig()
+    scenes_dir, out = Path(scenes_dir), Path(out)
+    manifest = scenes_dir / "scene_set.json"
+    if not manifest.is_file():
+        raise VlnclError(f"{manifest}: not found; make-episodes needs a scene set built by 'vlncl build-scenes --set'")
+    info = json.loads(manifest.read_text())
+    ids = read_scene_ids(scenes_dir)
+    split_of = {sid: sp for sp, lst in info["splits"].items() for sid in lst}
+    data: dict[str, list[dict]] = {s: [] for s in SPLITS}
+    path_id = 0
+    from tqdm import tqdm
+
+    for scan in tqdm(ids, desc="make-episodes", unit="scene", disable=not progress):
+        scene = json.loads((scenes_dir / scan / "scene.json").read_text())
+        graph = load_graph(scenes_dir / scan / "connectivity.json")
+        idx = SceneIndex.from_scene(scene)
+        rooms = {v["id"] for v in scene["viewpoints"] if "door" not in v}
+        rng = np.random.default_rng([cfg.seed, ids.index(scan)])
+        cands = candidate_paths(graph, rooms, cfg)
+        order = rng.permutation(len(cands))
+        split = split_of.get(scan)
+        if split == "seen":
+            n_tr, n_vs = cfg.train_per_scene, cfg.val_seen_per_scene
+            chosen = [cands[i] for i in order[: n_tr + n_vs]]
+            # val_seen takes its own paths; with few candidates, train shrinks first.
+            n_vs = min(n_vs, max(1, len(chosen) // 5))
+            parts = {"val_seen": chosen[:n_vs], "train": chosen[n_vs:]}
+        elif split in ("val_unseen", "test_unseen"):
+            parts = {split: [cands[i] for i in order[: cfg.unseen_per_scene]]}
+        else:
+            raise VlnclError(f"{manifest}: scene {scan} has no split assignment")
+        for sp, paths in parts.items():
+            for p in paths:
+                data[sp].append(make_episode(scan, p, graph, idx, rng, path_id, cfg.instructions_per_path))
+                path_id += 1
+    tok = Tokenizer.build([t for e in data["train"] for t in e["instructions"]], max_length=cfg.max_instruction_length)
+    with staging_dir(out) as tmp:
+        for sp in SPLITS:
+            atomic_write_json(tmp / f"R2R_{sp}.json", data[sp])
+        tok.save(tmp / "vocab.txt")
+        atomic_write_json(tmp / "episodes.json", {"config": asdict(cfg), "scene_set": info["version"], "scenes": str(scenes_dir)})
+    return out
