@@ -132,6 +132,9 @@ def cmd_make_episodes(a: argparse.Namespace) -> int:
     preset = get_preset(a.preset)
     scenes = Path(a.scenes) if a.scenes else scenes_for(preset, a.workdir, progress=not a.quiet)
     cfg = EpisodeConfig.for_preset(a.preset, seed=a.seed)
+    for name in ("train_per_scene", "val_seen_per_scene", "unseen_per_scene"):
+        if getattr(a, name) is not None:
+            setattr(cfg, name, getattr(a, name))
     out = Path(a.out) if a.out else Path(a.workdir) / "data" / f"{Path(scenes).name}-{a.preset}-seed{a.seed}"
     make_episodes(scenes, out, cfg, progress=not a.quiet)
     print(f"wrote {out}")
@@ -234,6 +237,9 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--scenes", help="scene-set folder (default: the preset's set, built if missing)")
     e.add_argument("--out", help="output folder DATA (default: WORKDIR/data/<scenes>-<preset>-seed<N>)")
     e.add_argument("--seed", type=int, default=0, help="episode seed (default 0)")
+    e.add_argument("--train-per-scene", type=int, help="train paths per seen scene (default 60; tiny 30)")
+    e.add_argument("--val-seen-per-scene", type=int, help="val_seen paths per seen scene (default 12; tiny 8)")
+    e.add_argument("--unseen-per-scene", type=int, help="paths per val_unseen / test_unseen scene (default 40; tiny 20)")
     _add_common(e, preset=True)
     e.set_defaults(func=cmd_make_episodes)
 

@@ -112,7 +112,7 @@ def _first_door_side(idx: SceneIndex, d: PathDescription) -> tuple[int, str] | N
     return None
 
 
-def step_by_step(idx: SceneIndex, d: PathDescription, rng, detail: int = 2) -> Instruction:
+def step_by_step(idx: SceneIndex, d: PathDescription, rng, detail: int = 3) -> Instruction:
     b = _Builder(rng)
     out = []
     first_room = d.segments[0][0]
@@ -220,10 +220,14 @@ def concise(idx: SceneIndex, d: PathDescription, rng) -> Instruction:
     first, last = d.segments[0][0], d.stop_room
     b.claims.append({"kind": "initial_turn", "turn": d.initial_turn})
     start = b.pick(START_TURN[d.initial_turn])
+    marks = _unique_categories(idx, [lm for lm in d.landmarks if lm.object_id != d.stop_object])
+    via = ""
+    if marks and rng.random() < 0.7:
+        via = f", {b.pick(PASS)} {b.obj(idx, marks[0].object_id)}"
     if first != last:
-        out = [f"{start}, {b.pick(EXIT)} {b.room(idx, first)} and {b.pick(WALK)} to {b.room(idx, last)}."]
+        out = [f"{start}, {b.pick(EXIT)} {b.room(idx, first)}{via} and {b.pick(WALK)} to {b.room(idx, last)}."]
     else:
-        out = [f"{start} and {b.pick(WALK)} across {b.room(idx, first)}."]
+        out = [f"{start}{via} and {b.pick(WALK)} across {b.room(idx, first)}."]
     out.append(_stop(idx, d, b, with_room=False))
     return Instruction(_sentence(out), "concise", b.claims)
 
@@ -236,7 +240,7 @@ def _fit(idx, d, rng, style: str) -> Instruction:
     best = None
     for attempt in range(24):
         if style == "step":
-            ins = step_by_step(idx, d, rng, detail=2 if attempt < 12 else 1)
+            ins = step_by_step(idx, d, rng, detail=3 if attempt < 8 else (2 if attempt < 16 else 1))
         else:
             ins = STYLES[style](idx, d, rng)
         if MIN_WORDS <= ins.words <= MAX_WORDS:
