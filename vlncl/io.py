@@ -85,3 +85,16 @@ def staging_dir(final: str | os.PathLike) -> Iterator[Path]:
     os.replace(tmp, final)
     if old is not None:
         shutil.rmtree(old, ignore_errors=True)
+
+
+def read_json(path: str | os.PathLike, what: str = "file") -> Any:
+    """Parse a JSON file; a missing file or malformed JSON is a :class:`VlnclError` naming the file and the position."""
+    from .errors import VlnclError
+
+    path = Path(path)
+    if not path.is_file():
+        raise VlnclError(f"{path}: {what} not found")
+    try:
+        return json.loads(path.read_text())
+    except json.JSONDecodeError as e:
+        raise VlnclError(f"{path}: malformed JSON ({e.msg} at line {e.lineno}, column {e.colno})") from None

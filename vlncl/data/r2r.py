@@ -9,7 +9,6 @@ path, and ``distance`` is rounded.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -17,6 +16,7 @@ import networkx as nx
 import numpy as np
 
 from ..errors import VlnclError
+from ..io import read_json
 from ..scenes.connectivity import connectivity_files, load_graph
 
 REQUIRED = ("path_id", "scan", "path", "heading", "instructions")
@@ -42,12 +42,7 @@ class Graphs:
 def load_episodes(path: str | Path, graphs: Graphs) -> list[dict]:
     """Read and validate an R2R JSON file; returns the episode records as they are."""
     path = Path(path)
-    if not path.is_file():
-        raise VlnclError(f"{path}: episode file not found")
-    try:
-        data = json.loads(path.read_text())
-    except json.JSONDecodeError as e:
-        raise VlnclError(f"{path}: malformed JSON ({e.msg} at line {e.lineno}, column {e.colno})") from None
+    data = read_json(path, "episode file")
     if not isinstance(data, list):
         raise VlnclError(f"{path}: expected a JSON list of episodes")
     for k, ep in enumerate(data):

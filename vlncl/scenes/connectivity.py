@@ -12,13 +12,13 @@ and an edge only where both ends are included.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import networkx as nx
 import numpy as np
 
 from ..errors import VlnclError
+from ..io import read_json
 
 
 def make_entries(ids: list[str], cams: np.ndarray, height: float, visible: np.ndarray, unobstructed: np.ndarray) -> list[dict]:
@@ -71,12 +71,7 @@ def validate_entries(entries, source: str) -> None:
 def load_connectivity(path: str | Path) -> list[dict]:
     """Read and validate a connectivity file."""
     path = Path(path)
-    if not path.is_file():
-        raise VlnclError(f"{path}: connectivity file not found")
-    try:
-        entries = json.loads(path.read_text())
-    except json.JSONDecodeError as e:
-        raise VlnclError(f"{path}: not valid JSON ({e.msg} at line {e.lineno})") from None
+    entries = read_json(path, "connectivity file")
     validate_entries(entries, str(path))
     return entries
 
