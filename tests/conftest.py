@@ -45,3 +45,17 @@ def tiny_data(tmp_path_factory, tiny_dir):
     out = tmp_path_factory.mktemp("data") / "tiny"
     make_episodes(tiny_dir, out, EpisodeConfig.for_preset("tiny"), progress=False)
     return out
+
+
+TINY_RES = 32  # view size of the test feature store
+
+
+@pytest.fixture(scope="session")
+def tiny_store(tmp_path_factory, tiny_dir, encoder):
+    """Features of every tiny-set viewpoint at 32 px, rendered and encoded once per session."""
+    from vlncl.features.extract import render_features
+
+    out = tmp_path_factory.mktemp("feats") / "tiny-r32.h5"
+    summary = render_features(tiny_dir, out, encoder, resolution=TINY_RES, workers=0, progress=False)
+    assert summary["complete"]
+    return out

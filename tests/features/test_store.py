@@ -21,11 +21,8 @@ RES = 32
 
 
 @pytest.fixture(scope="module")
-def full_store(tmp_path_factory, tiny_dir, encoder):
-    out = tmp_path_factory.mktemp("feats") / "full.h5"
-    summary = render_features(tiny_dir, out, encoder, resolution=RES, workers=0, progress=False)
-    assert summary["complete"]
-    return out
+def full_store(tiny_store):
+    return tiny_store
 
 
 def test_store_is_complete_and_round_trips(full_store, tiny_dir):

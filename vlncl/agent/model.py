@@ -158,7 +158,8 @@ class Navigator(nn.Module):
                 ``hist_xy`` (B, H, 2), ``hist_mask`` (B, H), ``hist_adj`` (B, H, H), ``hist_action_mask`` (B, H).
 
         Returns:
-            ``logits`` (B, 1 + C + H): stop, candidates, visited nodes (invalid ones at -inf);
+            ``logits`` (B, 1 + C + H): stop, candidates, visited nodes (invalid ones at the dtype's minimum);
+            ``hist_scores`` (B, H): the visited nodes' scores before the action mask (for the history teacher);
             ``target_logits`` (B, grid*grid).
         """
         words, pad, sent = text
@@ -187,8 +188,10 @@ class Navigator(nn.Module):
         hist_logit = self.act_head(hist_tok * g[:, None]).squeeze(-1)  # (B, H)
         neg = torch.finfo(x.dtype).min
         cand_logit = cand_logit.masked_fill(~obs["cand_mask"], neg)
+        hist_scores = hist_logit.masked_fill(~obs["hist_mask"], neg)  # every visited node (history teacher)
         hist_logit = hist_logit.masked_fill(~(obs["hist_mask"] & obs["hist_action_mask"]), neg)
         return {
             "logits": torch.cat([stop, cand_logit, hist_logit], dim=1),
+            "hist_scores": hist_scores,
             "target_logits": self.target_head(tgt_tok * g[:, None]).squeeze(-1),
         }

@@ -1,0 +1,146 @@
+"""Training the navigator: overfitting, checkpoints and resuming, determinism, DDP, bad input."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import torch
+
+from vlncl.agent.env import NavEnv
+from vlncl.agent.model import ModelConfig
+from vlncl.agent.rollout import Batcher
+from vlncl.agent.trainer import TrainConfig, evaluate, load_checkpoint, train
+from vlncl.data.r2r import Graphs, load_episodes
+from vlncl.data.tokenizer import Tokenizer
+from vlncl.errors import VlnclError
+from vlncl.features.observations import StoreObservations
+
+
+@pytest.fixture(scope="module")
+def setup(tiny_data, tiny_dir, tiny_store):
+    graphs = Graphs(tiny_dir)
+    tok = Tokenizer.load(tiny_data / "vocab.txt")
+    eps = load_episodes(tiny_data / "R2R_train.json", graphs)
+    env = NavEnv(graphs, StoreObservations(tiny_store), max_actions=10)
+    mcfg = ModelConfig(vocab_size=len(tok), hidden=64, heads=4, text_layers=1, cross_layers=2, dropout=0.0)
+    return env, tok, eps, mcfg
+
+
+def _cfg(**kw):
+    base = dict(iterations=6, batch_size=4, lr=1e-3, eval_every=10**9, ckpt_every=3, seed=0)
+    base.update(kw)
+    return TrainConfig(**base)
+
+
+def test_overfits_twenty_instructions(setup, tmp_path):
+    """About 20 train instructions reach >= 90% SR: the model, losses and rollouts can learn."""
+    env, tok, eps, mcfg = setup
+    few = eps[:7]  # 21 instructions
+    r = train(mcfg, _cfg(iterations=90, batch_size=8, ckpt_every=10**9), env, tok, few, tmp_path / "ck.pt", progress=False)
+    m, traj = evaluate(r["model"], env, Batcher(env, mcfg.feat_dim), tok, few)
+    assert m["sr"] >= 90.0, m
+    assert len(traj) == 21 and all(t["trajectory"][0][0] == e["path"][0] for t, e in zip(traj[::3], few))
+
+
+def test_resume_gives_the_same_weights(setup, tmp_path):
+    env, tok, eps, mcfg = setup
+    full = train(mcfg, _cfg(), env, tok, eps, tmp_path / "full.pt", progress=False)["model"]
+    part = tmp_path / "part.pt"
+    train(mcfg, _cfg(), env, tok, eps, part, progress=False, stop_after=3)
+    assert load_checkpoint(part)["step"] == 3
+    resumed = train(mcfg, _cfg(), env, tok, eps, part, progress=False)["model"]
+    for (k, a), (_, b) in zip(full.state_dict().items(), resumed.state_dict().items()):
+        assert torch.equal(a, b), k
+    log = [json.loads(line) for line in (tmp_path / "part.jsonl").read_text().splitlines()]
+    assert [r["iter"] for r in log] == list(range(1, 7))
+
+
+def test_same_seed_same_weights(setup, tmp_path):
+    env, tok, eps, mcfg = setup
+    a = train(mcfg, _cfg(iterations=3), env, tok, eps, tmp_path / "a.pt", progress=False)["model"]
+    b = train(mcfg, _cfg(iterations=3), env, tok, eps, tmp_path / "b.pt", progress=False)["model"]
+    c = train(mcfg, _cfg(iterations=3, seed=1), env, tok, eps, tmp_path / "c.pt", progress=False)["model"]
+    sa, sb, sc = a.state_dict(), b.state_dict(), c.state_dict()
+    assert all(torch.equal(sa[k], sb[k]) for k in sa)
+    assert not all(torch.equal(sa[k], sc[k]) for k in sa)
+
+
+def test_checkpoint_of_another_config_is_refused(setup, tmp_path):
+    env, tok, eps, mcfg = setup
+    ck = tmp_path / "ck.pt"
+    train(mcfg, _cfg(iterations=1), env, tok, eps, ck, progress=False)
+    other = ModelConfig(**{**mcfg.__dict__, "hidden": 32})
+    with pytest.raises(VlnclError, match="another model config.*hidden: checkpoint 64, expected 32"):
+        train(other, _cfg(iterations=2), env, tok, eps, ck, progress=False)
+
+
+def test_nan_loss_stops_and_keeps_last_good_checkpoint(setup, tiny_store, tmp_path):
+    """Corrupt features (NaN in the store) make the loss NaN: training stops with a message, the checkpoint stays."""
+    import shutil
+
+    import h5py
+
+    env, tok, eps, mcfg = setup
+    ck = tmp_path / "ck.pt"
+    train(mcfg, _cfg(iterations=3, ckpt_every=3), env, tok, eps, ck, progress=False)
+    good = ck.read_bytes()
+    bad_store = tmp_path / "nan.h5"
+    shutil.copy(tiny_store, bad_store)
+    with h5py.File(bad_store, "r+") as f:
+        for k in f.keys():
+            f[k][0, 0] = float("nan")
+    bad_env = NavEnv(env.graphs, StoreObservations(bad_store), max_actions=10)
+    with pytest.raises(VlnclError, match="loss became nan at iteration 3.*keeping the last good checkpoint"):
+        train(mcfg, _cfg(iterations=6), bad_env, tok, eps, ck, progress=False)
+    assert ck.read_bytes() == good
+
+
+def test_store_missing_viewpoints_is_named(setup, tiny_dir, tmp_path, encoder):
+    from vlncl.features.extract import render_features
+
+    env, tok, eps, mcfg = setup
+    part = tmp_path / "half.h5"
+    render_features(tiny_dir, part, encoder, resolution=32, workers=0, shard="0/2", progress=False)
+    env2 = NavEnv(env.graphs, StoreObservations(part), max_actions=10)
+    with pytest.raises(VlnclError, match="no features for viewpoint"):
+        evaluate(train(mcfg, _cfg(iterations=0), env, tok, eps, tmp_path / "x.pt", progress=False)["model"],
+                 env2, Batcher(env2, mcfg.feat_dim), tok, eps[:4])
+
+
+DDP_SCRIPT = r"""
+import os, sys, json, torch
+from pathlib import Path
+from vlncl.agent.env import NavEnv
+from vlncl.agent.model import ModelConfig
+from vlncl.agent.trainer import TrainConfig, train
+from vlncl.data.r2r import Graphs, load_episodes
+from vlncl.data.tokenizer import Tokenizer
+from vlncl.features.observations import StoreObservations
+tiny, data, store, out = sys.argv[1:5]
+graphs = Graphs(tiny); tok = Tokenizer.load(Path(data) / "vocab.txt")
+eps = load_episodes(Path(data) / "R2R_train.json", graphs)
+env = NavEnv(graphs, StoreObservations(store), max_actions=6)
+mcfg = ModelConfig(vocab_size=len(tok), hidden=32, heads=4, text_layers=1, cross_layers=1, dropout=0.0)
+r = train(mcfg, TrainConfig(iterations=3, batch_size=4, eval_every=10**9, ckpt_every=10**9), env, tok, eps, Path(out) / "ck.pt", progress=False)
+torch.save(r["model"].state_dict(), Path(out) / f"rank{os.environ['RANK']}.pt")
+"""
+
+
+def test_ddp_two_processes_stay_in_sync(tiny_data, tiny_dir, tiny_store, tmp_path):
+    script = tmp_path / "ddp.py"
+    script.write_text(DDP_SCRIPT)
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    r = subprocess.run([sys.executable, "-m", "torch.distributed.run", "--nproc_per_node=2", "--master_port=29517",
+                        str(script), str(tiny_dir), str(tiny_data), str(tiny_store), str(tmp_path)],
+                       env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-3000:]
+    a = torch.load(tmp_path / "rank0.pt", weights_only=True)
+    b = torch.load(tmp_path / "rank1.pt", weights_only=True)
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    init = ModelConfig(vocab_size=len(Tokenizer.load(tiny_data / "vocab.txt")), hidden=32, heads=4, text_layers=1, cross_layers=1)
+    assert init and Path(tmp_path / "ck.pt").is_file()

@@ -1,0 +1,232 @@
+"""Training and evaluation of the base agent: ``vlncl train-base`` and ``vlncl evaluate``.
+
+Each iteration draws a batch of train instructions and runs two rollouts on
+it: teacher forcing (IL + HT + T) and student forcing with sampled actions
+(RL + HT + T); the weighted sum is minimised with AdamW. Batches come from an
+RNG seeded by (seed, iteration), so a run resumed from a checkpoint draws the
+same batches as an uninterrupted one. Checkpoints are written atomically and
+loaded with ``weights_only=True``. Multi-process training uses
+torch.distributed (``torchrun``; gloo on CPU, nccl on GPU) with
+DistributedDataParallel: each rank takes its slice of every batch.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from ..errors import VlnclError
+from ..io import atomic_write_bytes
+from ..metrics import Geodesic, episode_metrics, summarise
+from .env import NavEnv
+from .model import ModelConfig, Navigator
+from .rollout import Batcher, LossWeights, rollout
+
+
+@dataclass
+class TrainConfig:
+    """One train-base run."""
+
+    iterations: int = 1500  # optimiser steps
+    batch_size: int = 16  # instructions per step (across all ranks)
+    lr: float = 5e-4  # AdamW learning rate
+    weight_decay: float = 0.01
+    grad_clip: float = 2.0  # gradient-norm clip
+    eval_every: int = 250  # iterations between evaluations on val_seen / val_unseen
+    eval_episodes: int = 200  # instructions per evaluation split (0 = all)
+    ckpt_every: int = 100  # iterations between checkpoints
+    max_actions: int = 15
+    seed: int = 0
+    blind: bool = False  # blank the instruction (the instruction-blind baseline)
+    weights: LossWeights = field(default_factory=LossWeights)
+
+
+def set_seed(seed: int) -> None:
+    torch.manual_seed(seed)
+    np.random.seed(seed % (2**32))  # only for third-party code; ours passes Generators explicitly
+
+
+def instructions_of(episodes: list[dict]) -> list[dict]:
+    from ..data.r2r import expand_instructions
+
+    return expand_instructions(episodes)
+
+
+def encode_batch(tok, items: list[dict], blind: bool, device: str) -> torch.Tensor:
+    ids = [tok.encode("" if blind else it["instruction"]) for it in items]
+    return torch.tensor(tok.pad(ids), dtype=torch.long, device=device)
+
+
+# --------------------------------------------------------------------------- checkpoints
+
+
+def save_checkpoint(path: Path, model, optim, step: int, cfg: TrainConfig, mcfg: ModelConfig, extra: dict | None = None) -> None:
+    """Atomic: written to a temporary file in the same folder, then renamed."""
+    state = {
+        "model": {k: v.detach().cpu() for k, v in _unwrap(model).state_dict().items()},
+        "optim": optim.state_dict() if optim is not None else {},
+        "step": int(step),
+        "train_config": _plain(asdict(cfg)),
+        "model_config": asdict(mcfg),
+        "extra": extra or {},
+    }
+    buf = io.BytesIO()
+    torch.save(state, buf)
+    atomic_write_bytes(path, buf.getvalue())
+
+
+def _plain(d):
+    return json.loads(json.dumps(d))
+
+
+def load_checkpoint(path: Path, mcfg: ModelConfig | None = None) -> dict:
+    """Load with ``weights_only=True``; a model config that differs from ``mcfg`` is an error listing the fields."""
+    path = Path(path)
+    if not path.is_file():
+        raise VlnclError(f"{path}: checkpoint not found")
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as e:  # unpickling errors come in many types
+        raise VlnclError(f"{path}: not a readable vlncl checkpoint ({type(e).__name__}: {e})") from None
+    if mcfg is not None:
+        saved = state.get("model_config", {})
+        diff = [f"{k}: checkpoint {saved.get(k)!r}, expected {v!r}" for k, v in asdict(mcfg).items() if saved.get(k) != v]
+        if diff:
+            raise VlnclError(f"{path}: made with another model config ({'; '.join(diff)})")
+    return state
+
+
+def _unwrap(model):
+    return model.module if hasattr(model, "module") else model
+
+
+# --------------------------------------------------------------------------- evaluation
+
+
+def evaluate(model, env: NavEnv, batcher: Batcher, tok, episodes: list[dict], batch_size: int = 16,
+             limit: int = 0, blind: bool = False) -> tuple[dict, list[dict]]:
+    """Greedy rollouts; returns (summary metrics, R2R-format trajectories)."""
+    model.eval()
+    items = instructions_of(episodes)
+    if limit:
+        items = items[:limit]
+    dists = {s: Geodesic(env.graphs[s]) for s in sorted({it["scan"] for it in items})}
+    per, traj = [], []
+    with torch.no_grad():
+        for i in range(0, len(items), batch_size):
+            chunk = items[i : i + batch_size]
+            out = rollout(_unwrap(model), env, batcher, chunk, encode_batch(tok, chunk, blind, "cpu"), dists, "greedy")
+            for it, path, st in zip(chunk, out["trajectories"], out["states"]):
+                g = env.graphs[it["scan"]]
+                per.append(episode_metrics(g, dists[it["scan"]], path, it["path"]))
+                traj.append({"instr_id": it["instr_id"], "trajectory": [[v, 0.0, 0.0] for v in path]})
+    model.train()
+    return summarise(per), traj
+
+
+# --------------------------------------------------------------------------- training
+
+
+def _dist_info():
+    world = int(os.environ.get("WORLD_SIZE", "1"))
+    rank = int(os.environ.get("RANK", "0"))
+    return world, rank
+
+
+class IterationLoss(torch.nn.Module):
+    """One training iteration's loss as a module, so DistributedDataParallel wraps exactly one forward per backward.
+
+    ``forward`` runs the teacher-forced and the sampled rollout of one batch and
+    returns the summed loss; the navigator inside is called once per step.
+    """
+
+    def __init__(self, navigator: Navigator):
+        super().__init__()
+        self.nav = navigator
+
+    def forward(self, env, batcher, items, tokens, dists, weights, gen):
+        t_out = rollout(self.nav, env, batcher, items, tokens, dists, "teacher", weights)
+        s_out = rollout(self.nav, env, batcher, items, tokens, dists, "sample", weights, gen)
+        logs = {**t_out["losses"], **s_out["losses"]}
+        return t_out["loss"] + s_out["loss"], {k: float(v.detach()) for k, v in logs.items()}
+
+
+def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps: list[dict], out: Path,
+          val: dict[str, list[dict]] | None = None, progress: bool = True, log_path: Path | None = None,
+          stop_after: int | None = None) -> dict:
+    """Train (or resume) the navigator; writes ``out`` (the checkpoint) and a JSONL log beside it.
+
+    Args:
+        stop_after: stop after this many iterations of this call (to test resuming).
+    """
+    world, rank = _dist_info()
+    if world > 1 and not torch.distributed.is_initialized():
+        torch.distributed.init_process_group("nccl" if torch.cuda.is_available() else "gloo")
+    set_seed(cfg.seed)
+    nav = Navigator(model_cfg)
+    optim = torch.optim.AdamW(nav.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    start = 0
+    out = Path(out)
+    if out.is_file():
+        state = load_checkpoint(out, model_cfg)
+        nav.load_state_dict(state["model"])
+        if state["optim"]:
+            optim.load_state_dict(state["optim"])
+        start = state["step"]
+    step_loss = IterationLoss(nav)
+    if world > 1:
+        step_loss = torch.nn.parallel.DistributedDataParallel(step_loss, find_unused_parameters=True)
+    batcher = Batcher(env, model_cfg.feat_dim)
+    items = instructions_of(train_eps)
+    dists = {s: Geodesic(env.graphs[s]) for s in sorted({it["scan"] for it in items})}
+    log_path = log_path or out.with_suffix(".jsonl")
+    from tqdm import tqdm
+
+    bar = tqdm(total=cfg.iterations, initial=start, desc="train-base", disable=not progress or rank != 0)
+    last_eval: dict = {}
+    it, done_now = start, 0
+    t0 = time.perf_counter()
+    while it < cfg.iterations:
+        rng = np.random.default_rng([cfg.seed, it])
+        idx = rng.choice(len(items), size=min(cfg.batch_size, len(items)), replace=False)
+        mine = [items[i] for i in idx[rank::world]]
+        gen = torch.Generator().manual_seed(int(rng.integers(2**31)) + rank)
+        nav.train()
+        try:
+            loss, logs = step_loss(env, batcher, mine, encode_batch(tok, mine, cfg.blind, "cpu"), dists, cfg.weights, gen)
+        except FloatingPointError:
+            loss, logs = torch.tensor(float("nan")), {}
+        if not torch.isfinite(loss):
+            raise VlnclError(f"loss became {loss.item()} at iteration {it}; stopped, keeping the last good checkpoint {out}")
+        optim.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(nav.parameters(), cfg.grad_clip)
+        optim.step()
+        it += 1
+        done_now += 1
+        rec = {"iter": it, "loss": round(float(loss.detach()), 5), **{f"loss/{k}": round(v, 5) for k, v in logs.items()}}
+        if val and rank == 0 and (it % cfg.eval_every == 0 or it == cfg.iterations):
+            for split, eps in val.items():
+                m, _ = evaluate(nav, env, batcher, tok, eps, limit=cfg.eval_episodes, blind=cfg.blind)
+                last_eval[split] = m
+                rec.update({f"eval/{split}/{k}": round(v, 3) for k, v in m.items()})
+        if rank == 0:
+            with open(log_path, "a") as f:
+                f.write(json.dumps(rec) + "\n")
+            if it % cfg.ckpt_every == 0 or it == cfg.iterations:
+                save_checkpoint(out, nav, optim, it, cfg, model_cfg, {"eval": last_eval})
+            bar.set_postfix(loss=f"{float(loss.detach()):.3f}", sr=f"{last_eval.get('val_unseen', {}).get('sr', float('nan')):.1f}")
+            bar.update()
+        if stop_after is not None and done_now >= stop_after:
+            break
+    bar.close()
+    if rank == 0 and it % cfg.ckpt_every != 0:
+        save_checkpoint(out, nav, optim, it, cfg, model_cfg, {"eval": last_eval})
+    return {"iterations": it, "seconds": round(time.perf_counter() - t0, 2), "eval": last_eval, "model": nav}
