@@ -54,11 +54,38 @@ def cmd_build_scenes(a: argparse.Namespace) -> int:
     return 0
 
 
+def _trajectory_and_reference(traj_file: str, instr_id: str, data_dir: str | None):
+    """(agent path, reference path or None, instruction text or None) of one instruction id."""
+    from .io import read_json
+
+    obj = read_json(traj_file, "trajectory file")
+    items = obj["trajectories"] if isinstance(obj, dict) else obj
+    match = [t for t in items if t.get("instr_id") == instr_id]
+    if not match:
+        raise VlnclError(f"{traj_file}: no trajectory with instr_id {instr_id!r}")
+    path = [step[0] for step in match[0]["trajectory"]]
+    ref, text = None, None
+    if data_dir:
+        pid, _, k = instr_id.rpartition("_")
+        for sp in ("train", "val_seen", "val_unseen", "test_unseen"):
+            p = Path(data_dir) / f"R2R_{sp}.json"
+            if p.is_file():
+                for e in read_json(p):
+                    if str(e["path_id"]) == pid:
+                        ref, text = e["path"], e["instructions"][int(k)]
+    return path, ref, text
+
+
 def cmd_show_scene(a: argparse.Namespace) -> int:
     from .scenes import draw_map, scene_dir
 
     d = scene_dir(a.scenes, a.scene)
-    draw_map(d, a.out)
+    traj = None
+    if a.trajectory:
+        if not a.instr_id:
+            raise VlnclError("--trajectory needs --instr-id ID (an R2R instruction id such as 12_0)")
+        traj = _trajectory_and_reference(a.trajectory, a.instr_id, a.data)
+    draw_map(d, a.out, trajectory=traj)
     print(f"wrote {a.out}")
     return 0
 
@@ -152,6 +179,75 @@ def cmd_dataset_stats(a: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_train_base(a: argparse.Namespace) -> int:
+    import json
+    from dataclasses import asdict
+
+    from .agent.model import ModelConfig
+    from .agent.pipeline import PRESET_TRAIN, build_env, prepare, resolved
+    from .agent.trainer import TrainConfig, train
+    from .data.r2r import load_episodes
+    from .data.tokenizer import Tokenizer
+
+    inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed, progress=not a.quiet,
+                  need_features=a.observations == "store")
+    sizes = PRESET_TRAIN[a.preset]
+    tcfg = TrainConfig(**{**sizes["train"], "seed": a.seed, "blind": a.blind,
+                          **({"iterations": a.iterations} if a.iterations else {})})
+    env = build_env(inp, a.observations, tcfg.max_actions)
+    tok = Tokenizer.load(inp.data / "vocab.txt")
+    mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim or 1280, **sizes["model"])
+    eps = {sp: load_episodes(inp.data / f"R2R_{sp}.json", env.graphs) for sp in ("train", "val_seen", "val_unseen")}
+    out = Path(a.out) if a.out else Path(a.workdir) / "runs" / f"base-{a.preset}{'-blind' if a.blind else ''}-seed{a.seed}" / "model.pt"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    from .io import atomic_write_json
+
+    atomic_write_json(out.parent / "config.json", {"train": json.loads(json.dumps(asdict(tcfg))), "model": asdict(mcfg),
+                                                   "inputs": resolved(inp), "preset": a.preset})
+    r = train(mcfg, tcfg, env, tok, eps["train"], out, val={"val_seen": eps["val_seen"], "val_unseen": eps["val_unseen"]},
+              progress=not a.quiet)
+    print(json.dumps({"checkpoint": str(out), "iterations": r["iterations"], "seconds": r["seconds"], "eval": r["eval"]}, indent=1))
+    return 0
+
+
+def cmd_evaluate(a: argparse.Namespace) -> int:
+    import json
+
+    from .agent.model import ModelConfig, Navigator
+    from .agent.pipeline import PRESET_TRAIN, build_env, prepare, write_json
+    from .agent.rollout import Batcher
+    from .agent.trainer import evaluate, load_checkpoint
+    from .data.r2r import load_episodes
+    from .data.tokenizer import Tokenizer
+
+    inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed, progress=not a.quiet,
+                  need_features=a.observations == "store")
+    if a.checkpoint == "random":
+        from .agent.baselines import evaluate_random
+        from .data.r2r import Graphs
+
+        graphs = Graphs(inp.scenes)
+        metrics, traj = evaluate_random(graphs, load_episodes(inp.data / f"R2R_{a.split}.json", graphs), seed=a.seed)
+        write_json(Path(a.out), {"split": a.split, "checkpoint": "random", "metrics": metrics, "trajectories": traj})
+        print(json.dumps(metrics, indent=1))
+        return 0
+    state = load_checkpoint(a.checkpoint)
+    mcfg = ModelConfig(**state["model_config"])
+    env = build_env(inp, a.observations, state["train_config"].get("max_actions", 15))
+    tok = Tokenizer.load(inp.data / "vocab.txt")
+    if len(tok) != mcfg.vocab_size:
+        raise VlnclError(f"{a.checkpoint}: vocabulary of {mcfg.vocab_size} words, but {inp.data}/vocab.txt has {len(tok)}")
+    model = Navigator(mcfg)
+    model.load_state_dict(state["model"])
+    eps = load_episodes(inp.data / f"R2R_{a.split}.json", env.graphs)
+    metrics, traj = evaluate(model, env, Batcher(env, mcfg.feat_dim), tok, eps, blind=state["train_config"].get("blind", False))
+    out = Path(a.out)
+    write_json(out, {"split": a.split, "checkpoint": str(a.checkpoint), "observations": a.observations, "metrics": metrics,
+                     "trajectories": traj})
+    print(json.dumps(metrics, indent=1))
+    return 0
+
+
 def cmd_check_scenes(a: argparse.Namespace) -> int:
     from .scenes import read_scene_ids, scene_dir
     from .scenes.validate import check_scene
@@ -193,6 +289,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--scenes", required=True, help="scene-set folder (holds scenes.txt)")
     s.add_argument("--scene", required=True, help="scene id")
     s.add_argument("--out", required=True, help="output PNG")
+    s.add_argument("--trajectory", help="an evaluate output (or R2R submission file) to draw an agent's path from")
+    s.add_argument("--instr-id", help="which instruction's trajectory to draw (e.g. 12_0)")
+    s.add_argument("--data", help="episode folder, to draw the reference path and print the instruction")
     _add_common(s)
     s.set_defaults(func=cmd_show_scene)
 
@@ -250,6 +349,33 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--out", help="histogram PNG (default: DATA/stats.png)")
     _add_common(d)
     d.set_defaults(func=cmd_dataset_stats)
+
+    t = sub.add_parser("train-base", help="train the structured-transformer base agent",
+                       description="Train the base agent (IL + RL + HT + T). With no arguments it builds whatever is "
+                                   "missing for the preset (scenes, features, episodes) under --workdir first.")
+    t.add_argument("--scenes", help="scene-set folder (default: the preset's)")
+    t.add_argument("--features", help="feature store (default: WORKDIR/features/..., rendered if missing)")
+    t.add_argument("--data", help="episode folder (default: WORKDIR/data/..., made if missing)")
+    t.add_argument("--out", help="checkpoint (default: WORKDIR/runs/base-<preset>-seed<N>/model.pt); resumes if it exists")
+    t.add_argument("--iterations", type=int, help="optimiser steps (default: the preset's)")
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--blind", action="store_true", help="blank the instruction (the instruction-blind baseline)")
+    t.add_argument("--observations", default="store", choices=["store", "live"], help="features from the store or rendered live")
+    _add_common(t, preset=True)
+    t.set_defaults(func=cmd_train_base)
+
+    v = sub.add_parser("evaluate", help="evaluate a checkpoint on a split: metrics and R2R-format trajectories",
+                       description="Greedy evaluation: TL, NE, SR, OSR, SPL, nDTW, SDTW, CLS and the trajectories.")
+    v.add_argument("--checkpoint", required=True, help="a train-base checkpoint, or 'random' for the random-walk baseline")
+    v.add_argument("--split", default="val_unseen", choices=["train", "val_seen", "val_unseen", "test_unseen"])
+    v.add_argument("--out", required=True, help="output JSON")
+    v.add_argument("--scenes")
+    v.add_argument("--features")
+    v.add_argument("--data")
+    v.add_argument("--seed", type=int, default=0, help="episode seed of the default data folder")
+    v.add_argument("--observations", default="store", choices=["store", "live"], help="features from the store or rendered live")
+    _add_common(v, preset=True)
+    v.set_defaults(func=cmd_evaluate)
 
     c = sub.add_parser("check-scenes", help="check scenes: compile, graph, viewpoints on floor, free edges",
                        description="Re-check every scene of a folder from its files; exit 1 if any check fails.")

@@ -41,8 +41,12 @@ def load_scene_json(scene_dir: Path) -> dict:
         raise VlnclError(f"{path}: not valid JSON ({e.msg} at line {e.lineno})") from None
 
 
-def draw_map(scene_dir: str | Path, out: str | Path, dpi: int = 120) -> Path:
-    """Draw the map of the scene in ``scene_dir`` to the PNG ``out``; returns ``out``."""
+def draw_map(scene_dir: str | Path, out: str | Path, dpi: int = 120, trajectory=None) -> Path:
+    """Draw the map of the scene in ``scene_dir`` to the PNG ``out``; returns ``out``.
+
+    ``trajectory`` = (agent path, reference path or None, instruction text or None) draws an
+    agent's path (orange) next to the reference (green), with the instruction as the title.
+    """
     import matplotlib
 
     matplotlib.use("Agg")
@@ -86,6 +90,22 @@ def draw_map(scene_dir: str | Path, out: str | Path, dpi: int = 120) -> Path:
         P = np.array(list(pos.values()))
         ax.scatter(P[:, 0], P[:, 1], s=16, c="#d62728", zorder=5, label=f"{len(P)} viewpoints, {g.number_of_edges()} edges")
         ax.legend(loc="upper right", fontsize=8)
+    if trajectory is not None:
+        agent, ref, text = trajectory
+        for path, color, label, lw in ((ref, "#2ca02c", "reference", 5), (agent, "#ff7f0e", "agent", 2.5)):
+            if path:
+                missing = [v for v in path if v not in pos]
+                if missing:
+                    raise VlnclError(f"viewpoint {missing[0]} of the {label} path is not in this scene")
+                P = np.array([pos[v][:2] for v in path])
+                ax.plot(P[:, 0], P[:, 1], color=color, lw=lw, alpha=0.85, zorder=7, label=label)
+                ax.scatter(P[-1:, 0], P[-1:, 1], s=90, marker="*", color=color, zorder=8)
+        ax.scatter([pos[agent[0]][0]], [pos[agent[0]][1]], s=70, marker="o", color="black", zorder=8, label="start")
+        ax.legend(loc="upper right", fontsize=8)
+        if text:
+            import textwrap
+
+            fig.suptitle("\n".join(textwrap.wrap(text, 100)), fontsize=8)
     ax.set_aspect("equal")
     ax.autoscale_view()
     ax.set_xlabel("x (m)")

@@ -1,0 +1,40 @@
+"""CLI smoke runs of the agent commands on the tiny preset (tiny budgets, as cleanrl runs its scripts)."""
+
+from __future__ import annotations
+
+import json
+
+from vlncl.cli import main
+
+
+def test_train_evaluate_random_and_trajectory_map(tmp_path, capsys):
+    wd = tmp_path / "work"
+    assert main(["train-base", "--preset", "tiny", "--workdir", str(wd), "--iterations", "4", "-q"]) == 0
+    ck = wd / "runs" / "base-tiny-seed0" / "model.pt"
+    assert ck.is_file() and (wd / "runs" / "base-tiny-seed0" / "config.json").is_file()
+    log = (wd / "runs" / "base-tiny-seed0" / "model.jsonl").read_text().splitlines()
+    assert len(log) == 4 and "eval/val_unseen/sr" in json.loads(log[-1])
+    out = tmp_path / "eval.json"
+    assert main(["evaluate", "--checkpoint", str(ck), "--split", "val_seen", "--preset", "tiny", "--workdir", str(wd),
+                 "--out", str(out), "-q"]) == 0
+    res = json.loads(out.read_text())
+    assert set(res["metrics"]) == {"tl", "ne", "sr", "osr", "spl", "ndtw", "sdtw", "cls"}
+    t0 = res["trajectories"][0]
+    assert t0["instr_id"].count("_") == 1 and all(len(step) == 3 for step in t0["trajectory"])
+    rnd = tmp_path / "random.json"
+    assert main(["evaluate", "--checkpoint", "random", "--split", "val_seen", "--preset", "tiny", "--workdir", str(wd),
+                 "--out", str(rnd), "-q"]) == 0
+    assert 0.0 <= json.loads(rnd.read_text())["metrics"]["sr"] <= 100.0
+    data = next((wd / "data").iterdir())
+    pid = t0["instr_id"].split("_")[0]
+    scan = next(e["scan"] for e in json.loads((data / "R2R_val_seen.json").read_text()) if str(e["path_id"]) == pid)
+    from helpers import ASSETS
+
+    png = tmp_path / "traj.png"
+    assert main(["show-scene", "--scenes", str(ASSETS / "tiny"), "--scene", scan, "--out", str(png), "--trajectory", str(out),
+                 "--instr-id", t0["instr_id"], "--data", str(data)]) == 0
+    assert png.stat().st_size > 20_000
+    capsys.readouterr()
+    assert main(["show-scene", "--scenes", str(ASSETS / "tiny"), "--scene", scan, "--out", str(png), "--trajectory", str(out),
+                 "--instr-id", "nope_0"]) == 2
+    assert "no trajectory with instr_id 'nope_0'" in capsys.readouterr().err

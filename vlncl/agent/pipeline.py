@@ -1,0 +1,79 @@
+"""The train-base / evaluate pipeline: make whatever is missing (scenes, features, episodes), then train or evaluate.
+
+Everything goes under the work folder, keyed by what affects it:
+``scenes/<set-version>-seed<N>``, ``features/<set>-<encoder>-r<R>-fov<V>.h5``,
+``data/<scenes>-<preset>-seed<N>``, ``runs/base-<preset>[-blind]-seed<N>/``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from ..config import features_path, get_preset, scenes_for
+
+# Per-preset sizes of the model and the training budget.
+PRESET_TRAIN = {
+    "tiny": dict(model=dict(hidden=64, heads=4, text_layers=1, cross_layers=2), train=dict(iterations=60, batch_size=8, eval_every=30, eval_episodes=60, ckpt_every=30)),
+    "default": dict(model=dict(hidden=128, heads=4, text_layers=2, cross_layers=2), train=dict(iterations=1200, batch_size=16, eval_every=400, eval_episodes=150, ckpt_every=100)),
+    "paper": dict(model=dict(hidden=256, heads=8, text_layers=3, cross_layers=4), train=dict(iterations=20000, batch_size=32, eval_every=1000, eval_episodes=0, ckpt_every=500)),
+}
+
+
+@dataclass
+class Inputs:
+    """Resolved inputs of one run."""
+
+    scenes: Path
+    features: Path
+    data: Path
+    resolution: int
+    vfov: float
+    encoder: str
+
+
+def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, features: str | None = None,
+            data: str | None = None, encoder: str = "efficientnet-lite0", seed: int = 0, progress: bool = True,
+            need_features: bool = True) -> Inputs:
+    """Resolve (and build where missing) the scene set, the feature store and the episodes."""
+    from ..data.episodes import EpisodeConfig, make_episodes
+    from ..features.extract import list_jobs, render_features
+
+    preset = get_preset(preset_name)
+    workdir = Path(workdir)
+    sc = Path(scenes) if scenes else scenes_for(preset, workdir, progress)
+    res, vfov = preset.resolution, preset.vfov
+    feats = Path(features) if features else features_path(workdir, list_jobs(sc)[1], encoder, res, vfov)
+    if need_features and not feats.is_file():
+        from ..features.encoders import Encoder
+
+        render_features(sc, feats, Encoder(encoder), resolution=res, vfov=vfov, workers=2, progress=progress)
+    dd = Path(data) if data else workdir / "data" / f"{sc.name}-{preset_name}-seed{seed}"
+    if not (dd / "R2R_train.json").is_file():
+        make_episodes(sc, dd, EpisodeConfig.for_preset(preset_name, seed=seed), progress=progress)
+    return Inputs(sc, feats, dd, res, vfov, encoder)
+
+
+def build_env(inp: Inputs, observations: str = "store", max_actions: int = 15):
+    from ..data.r2r import Graphs
+    from ..features.observations import LiveObservations, StoreObservations
+    from .env import NavEnv
+
+    graphs = Graphs(inp.scenes)
+    if observations == "live":
+        from ..features.encoders import Encoder
+
+        obs = LiveObservations(inp.scenes, Encoder(inp.encoder), resolution=inp.resolution, vfov=inp.vfov)
+    else:
+        obs = StoreObservations(inp.features, expect={"resolution": inp.resolution, "vfov": inp.vfov, "encoder": inp.encoder})
+    return NavEnv(graphs, obs, max_actions=max_actions)
+
+
+def write_json(path: Path, obj) -> None:
+    from ..io import atomic_write_json
+
+    atomic_write_json(path, obj)
+
+
+def resolved(inp: Inputs) -> dict:
+    return {k: str(v) for k, v in asdict(inp).items()}
