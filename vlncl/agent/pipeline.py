@@ -15,7 +15,7 @@ from ..config import features_path, get_preset, scenes_for
 # Per-preset sizes of the model and the training budget.
 PRESET_TRAIN = {
     "tiny": dict(model=dict(hidden=64, heads=4, text_layers=1, cross_layers=2), train=dict(iterations=60, batch_size=8, eval_every=30, eval_episodes=60, ckpt_every=30)),
-    "default": dict(model=dict(hidden=128, heads=4, text_layers=2, cross_layers=2), train=dict(iterations=1200, batch_size=16, eval_every=400, eval_episodes=150, ckpt_every=100)),
+    "default": dict(model=dict(hidden=128, heads=4, text_layers=2, cross_layers=2), train=dict(iterations=700, batch_size=16, eval_every=350, eval_episodes=150, ckpt_every=50)),
     "paper": dict(model=dict(hidden=256, heads=8, text_layers=3, cross_layers=4), train=dict(iterations=20000, batch_size=32, eval_every=1000, eval_episodes=0, ckpt_every=500)),
 }
 
