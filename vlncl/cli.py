@@ -24,6 +24,15 @@ def _add_common(p: argparse.ArgumentParser, preset: bool = False) -> None:
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bars or info logs")
 
 
+def _add_agent_inputs(p: argparse.ArgumentParser) -> None:
+    """The inputs train-base and evaluate share; each defaults to the preset's, built if missing."""
+    p.add_argument("--scenes", help="scene-set folder (default: the preset's)")
+    p.add_argument("--features", help="feature store (default: WORKDIR/features/..., rendered if missing)")
+    p.add_argument("--data", help="episode folder (default: WORKDIR/data/..., made if missing)")
+    p.add_argument("--seed", type=int, default=0, help="seed (training; and the default episode folder's)")
+    p.add_argument("--observations", default="store", choices=["store", "live"], help="features from the store or rendered live")
+
+
 def default_scene_dir(workdir: str | Path, set_name: str, seed: int | None) -> Path:
     """Where a scene set builds when no --out is given: keyed by the set's version and seed."""
     from .scenes import get_set
@@ -353,14 +362,10 @@ def build_parser() -> argparse.ArgumentParser:
     t = sub.add_parser("train-base", help="train the structured-transformer base agent",
                        description="Train the base agent (IL + RL + HT + T). With no arguments it builds whatever is "
                                    "missing for the preset (scenes, features, episodes) under --workdir first.")
-    t.add_argument("--scenes", help="scene-set folder (default: the preset's)")
-    t.add_argument("--features", help="feature store (default: WORKDIR/features/..., rendered if missing)")
-    t.add_argument("--data", help="episode folder (default: WORKDIR/data/..., made if missing)")
+    _add_agent_inputs(t)
     t.add_argument("--out", help="checkpoint (default: WORKDIR/runs/base-<preset>-seed<N>/model.pt); resumes if it exists")
     t.add_argument("--iterations", type=int, help="optimiser steps (default: the preset's)")
-    t.add_argument("--seed", type=int, default=0)
     t.add_argument("--blind", action="store_true", help="blank the instruction (the instruction-blind baseline)")
-    t.add_argument("--observations", default="store", choices=["store", "live"], help="features from the store or rendered live")
     _add_common(t, preset=True)
     t.set_defaults(func=cmd_train_base)
 
@@ -369,11 +374,7 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--checkpoint", required=True, help="a train-base checkpoint, or 'random' for the random-walk baseline")
     v.add_argument("--split", default="val_unseen", choices=["train", "val_seen", "val_unseen", "test_unseen"])
     v.add_argument("--out", required=True, help="output JSON")
-    v.add_argument("--scenes")
-    v.add_argument("--features")
-    v.add_argument("--data")
-    v.add_argument("--seed", type=int, default=0, help="episode seed of the default data folder")
-    v.add_argument("--observations", default="store", choices=["store", "live"], help="features from the store or rendered live")
+    _add_agent_inputs(v)
     _add_common(v, preset=True)
     v.set_defaults(func=cmd_evaluate)
 

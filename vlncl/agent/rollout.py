@@ -196,7 +196,8 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
             logps.append(torch.log_softmax(logits, -1).gather(1, choice[:, None]).squeeze(1))
         else:
             choice = logits.argmax(-1)
-        before = [dists[s.scan](s.viewpoint, goals[b]) for b, s in enumerate(states)]
+        # Distances before the move, for the progress reward (sampled rollouts only).
+        before = [dists[s.scan](s.viewpoint, goals[b]) for b, s in enumerate(states)] if mode == "sample" else []
         actions = []
         for b, s in enumerate(states):
             k = int(choice[b])

@@ -8,13 +8,12 @@ imported lazily and used with the non-interactive Agg backend.
 from __future__ import annotations
 
 import io
-import json
 from pathlib import Path
 
 import numpy as np
 
 from ..errors import VlnclError
-from ..io import atomic_write_bytes
+from ..io import atomic_write_bytes, read_json
 from .connectivity import load_graph
 
 ROOM_COLORS = {
@@ -32,13 +31,7 @@ FURNITURE_COLOR = "#7a6a58"
 
 
 def load_scene_json(scene_dir: Path) -> dict:
-    path = scene_dir / "scene.json"
-    if not path.is_file():
-        raise VlnclError(f"{path}: scene.json not found (is {scene_dir} a scene folder?)")
-    try:
-        return json.loads(path.read_text())
-    except json.JSONDecodeError as e:
-        raise VlnclError(f"{path}: not valid JSON ({e.msg} at line {e.lineno})") from None
+    return read_json(scene_dir / "scene.json", "scene.json")
 
 
 def draw_map(scene_dir: str | Path, out: str | Path, dpi: int = 120, trajectory=None) -> Path:
