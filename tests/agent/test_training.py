@@ -27,7 +27,7 @@ def setup(tiny_data, tiny_dir, tiny_store):
     tok = Tokenizer.load(tiny_data / "vocab.txt")
     eps = load_episodes(tiny_data / "R2R_train.json", graphs)
     env = NavEnv(graphs, StoreObservations(tiny_store), max_actions=10)
-    mcfg = ModelConfig(vocab_size=len(tok), hidden=64, heads=4, text_layers=1, cross_layers=2, dropout=0.0)
+    mcfg = ModelConfig(vocab_size=len(tok), hidden=64, heads=4, text_layers=1, cross_layers=2)  # default dropouts: resuming must be exact with them
     return env, tok, eps, mcfg
 
 

@@ -39,7 +39,8 @@ class ModelConfig:
     heads: int = 4
     text_layers: int = 2  # instruction encoder depth
     cross_layers: int = 2  # cross-modal depth
-    dropout: float = 0.1
+    dropout: float = 0.1  # on the residual branches of the transformer layers
+    feat_dropout: float = 0.3  # EnvDrop-style: per-episode channel dropout of the image features (training only)
     max_text: int = 80  # tokenizer max length
     max_steps: int = 16  # time-step embeddings (max actions + 1)
     grid: int = 5  # target grid is grid x grid cells
@@ -96,9 +97,11 @@ class CrossModalLayer(nn.Module):
     def __init__(self, hidden: int, heads: int, dropout: float):
         super().__init__()
         self.heads = heads
-        self.self_attn = nn.MultiheadAttention(hidden, heads, dropout=dropout, batch_first=True)
-        self.cross_attn = nn.MultiheadAttention(hidden, heads, dropout=dropout, batch_first=True)
-        self.ffn = nn.Sequential(nn.Linear(hidden, 4 * hidden), nn.GELU(), nn.Dropout(dropout), nn.Linear(4 * hidden, hidden))
+        # Dropout only on the residual branches: attention-weight and FFN-inner dropout cost a third of a CPU
+        # training step (random numbers for every (head, query, key) and every 4h-wide unit) and were not needed.
+        self.self_attn = nn.MultiheadAttention(hidden, heads, batch_first=True)
+        self.cross_attn = nn.MultiheadAttention(hidden, heads, batch_first=True)
+        self.ffn = nn.Sequential(nn.Linear(hidden, 4 * hidden), nn.GELU(), nn.Linear(4 * hidden, hidden))
         self.n1, self.n2, self.n3 = nn.LayerNorm(hidden), nn.LayerNorm(hidden), nn.LayerNorm(hidden)
         self.drop = nn.Dropout(dropout)
 
@@ -138,6 +141,20 @@ class Navigator(nn.Module):
         self.target_head = nn.Sequential(nn.Linear(h, h), nn.GELU(), nn.Linear(h, 1))
         self.register_buffer("grid", grid_centres(cfg), persistent=False)
 
+    def feature_mask(self, batch: int, generator: torch.Generator | None = None) -> torch.Tensor | None:
+        """(B, feat_dim) channel-dropout mask for one rollout, or None when not training.
+
+        The same image-feature channels are dropped for every view, candidate and
+        history token of an episode, as EnvDrop's environmental dropout does
+        (Tan et al. 2019): it looks like one consistent, different-looking house
+        rather than per-pixel noise, which is what closes the seen/unseen gap.
+        """
+        p = self.cfg.feat_dropout
+        if not self.training or p <= 0:
+            return None
+        keep = torch.rand(batch, self.cfg.feat_dim, generator=generator) >= p
+        return keep.to(self.word.weight.dtype) / (1 - p)
+
     def encode_text(self, ids: torch.Tensor):
         """(B, L) ids -> (B, L, h) word states, (B, L) padding mask, (B, h) sentence embedding."""
         pad = ids == 0
@@ -155,7 +172,8 @@ class Navigator(nn.Module):
                 ``views`` (B, 36, D), ``view_angles`` (B, 36, 4);
                 ``cand_feats`` (B, C, D), ``cand_angles`` (B, C, 5), ``cand_mask`` (B, C);
                 ``hist_feats`` (B, H, D), ``hist_angles`` (B, H, 4), ``hist_steps`` (B, H) long,
-                ``hist_xy`` (B, H, 2), ``hist_mask`` (B, H), ``hist_adj`` (B, H, H), ``hist_action_mask`` (B, H).
+                ``hist_xy`` (B, H, 2), ``hist_mask`` (B, H), ``hist_adj`` (B, H, H), ``hist_action_mask`` (B, H);
+                optionally ``feat_mask`` (B, D) from :meth:`feature_mask`.
 
         Returns:
             ``logits`` (B, 1 + C + H): stop, candidates, visited nodes (invalid ones at the dtype's minimum);
@@ -166,11 +184,13 @@ class Navigator(nn.Module):
         B = sent.shape[0]
         h = self.cfg.hidden
         te = self.type_emb.weight
+        fm = obs.get("feat_mask")
+        img = self.img if fm is None else (lambda f: self.img(f * fm[:, None].to(f.device)))
         glob = (sent + te[0])[:, None]  # (B, 1, h)
-        hist = (self.img(obs["hist_feats"]) + self.hist_angle(obs["hist_angles"]) + self.step_emb(obs["hist_steps"])
+        hist = (img(obs["hist_feats"]) + self.hist_angle(obs["hist_angles"]) + self.step_emb(obs["hist_steps"])
                 + self.hist_pos(sincos_position(obs["hist_xy"], h)) + te[1])  # (B, H, h)
-        views = self.img(obs["views"]) + self.view_angle(obs["view_angles"]) + te[2]  # (B, 36, h)
-        cands = self.img(obs["cand_feats"]) + self.cand_angle(obs["cand_angles"]) + te[3]  # (B, C, h)
+        views = img(obs["views"]) + self.view_angle(obs["view_angles"]) + te[2]  # (B, 36, h)
+        cands = img(obs["cand_feats"]) + self.cand_angle(obs["cand_angles"]) + te[3]  # (B, C, h)
         tgt = self.target_pos(sincos_position(self.grid, h))[None] * sent[:, None] + te[4]  # (B, 25, h)
         x = torch.cat([glob, hist, views, cands, tgt], dim=1)
         H, C, G = hist.shape[1], cands.shape[1], tgt.shape[1]

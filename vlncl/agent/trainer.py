@@ -198,6 +198,8 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
         idx = rng.choice(len(items), size=min(cfg.batch_size, len(items)), replace=False)
         mine = [items[i] for i in idx[rank::world]]
         gen = torch.Generator().manual_seed(int(rng.integers(2**31)) + rank)
+        # Dropout draws from torch's global RNG; reseeding it per iteration makes a resumed run exact.
+        torch.manual_seed(int(rng.integers(2**31)) + rank)
         nav.train()
         try:
             loss, logs = step_loss(env, batcher, mine, encode_batch(tok, mine, cfg.blind, "cpu"), dists, cfg.weights, gen)
