@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from helpers import ASSETS
+from helpers import ASSETS, TINY_RES
 
 
 @pytest.fixture(scope="session")
@@ -47,7 +47,6 @@ def tiny_data(tmp_path_factory, tiny_dir):
     return out
 
 
-TINY_RES = 32  # view size of the test feature store
 
 
 @pytest.fixture(scope="session")

@@ -14,3 +14,4 @@ def committed_scene_dirs() -> list[Path]:
     for listing in sorted(ASSETS.glob("*/scenes.txt")):
         out += [listing.parent / sid for sid in listing.read_text().split()]
     return out
+TINY_RES = 32  # view size of the test feature store (tests/conftest.py tiny_store)

@@ -190,33 +190,20 @@ def cmd_dataset_stats(a: argparse.Namespace) -> int:
 
 def cmd_train_base(a: argparse.Namespace) -> int:
     import json
-    from dataclasses import asdict
 
-    from .agent.model import ModelConfig
-    from .agent.pipeline import PRESET_TRAIN, build_env, prepare, resolved
-    from .agent.trainer import TrainConfig, train
-    from .data.r2r import load_episodes
-    from .data.tokenizer import Tokenizer
+    from .agent.pipeline import prepare, train_base
 
     inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed, progress=not a.quiet,
                   need_features=a.observations == "store")
-    sizes = PRESET_TRAIN[a.preset]
-    tcfg = TrainConfig(**{**sizes["train"], "seed": a.seed, "blind": a.blind,
-                          **({"iterations": a.iterations} if a.iterations else {})})
-    env = build_env(inp, a.observations, tcfg.max_actions)
-    tok = Tokenizer.load(inp.data / "vocab.txt")
-    mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim or 1280, **sizes["model"])
-    eps = {sp: load_episodes(inp.data / f"R2R_{sp}.json", env.graphs) for sp in ("train", "val_seen", "val_unseen")}
-    out = Path(a.out) if a.out else Path(a.workdir) / "runs" / f"base-{a.preset}{'-blind' if a.blind else ''}-seed{a.seed}" / "model.pt"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    from .io import atomic_write_json
-
-    atomic_write_json(out.parent / "config.json", {"train": json.loads(json.dumps(asdict(tcfg))), "model": asdict(mcfg),
-                                                   "inputs": resolved(inp), "preset": a.preset})
-    r = train(mcfg, tcfg, env, tok, eps["train"], out, val={"val_seen": eps["val_seen"], "val_unseen": eps["val_unseen"]},
-              progress=not a.quiet)
+    out = Path(a.out) if a.out else base_checkpoint_path(a.workdir, a.preset, a.seed, a.blind)
+    r = train_base(inp, a.preset, out, seed=a.seed, blind=a.blind, iterations=a.iterations,
+                   observations=a.observations, progress=not a.quiet)
     print(json.dumps({"checkpoint": str(out), "iterations": r["iterations"], "seconds": r["seconds"], "eval": r["eval"]}, indent=1))
     return 0
+
+
+def base_checkpoint_path(workdir: str | Path, preset: str, seed: int = 0, blind: bool = False) -> Path:
+    return Path(workdir) / "runs" / f"base-{preset}{'-blind' if blind else ''}-seed{seed}" / "model.pt"
 
 
 def cmd_evaluate(a: argparse.Namespace) -> int:
@@ -254,6 +241,92 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
     write_json(out, {"split": a.split, "checkpoint": str(a.checkpoint), "observations": a.observations, "metrics": metrics,
                      "trajectories": traj})
     print(json.dumps(metrics, indent=1))
+    return 0
+
+
+def _parse_sets(pairs: list[str]) -> dict:
+    """``--set key=value`` strategy parameters; values are JSON (numbers, true/false, strings)."""
+    import json
+
+    out = {}
+    for p in pairs or []:
+        if "=" not in p:
+            raise VlnclError(f"--set {p!r}: expected key=value, e.g. --set beta=0.3")
+        k, v = p.split("=", 1)
+        try:
+            out[k.strip()] = json.loads(v)
+        except json.JSONDecodeError:
+            out[k.strip()] = v
+    return out
+
+
+def _params_for(method: str, params: dict, single_method: bool) -> dict:
+    """With one method every --set goes to it (unknown keys are its error); with several, each gets the keys it has."""
+    from .continual import get_strategy
+
+    if single_method:
+        return params
+    cls = get_strategy(method)
+    return {k: v for k, v in params.items() if k in cls.defaults and k not in cls.fixed}
+
+
+def cmd_run_continual(a: argparse.Namespace) -> int:
+    import time
+    from dataclasses import replace
+
+    from .agent.pipeline import base_is_complete, prepare, train_base
+    from .continual import PRESET_CONTINUAL, available, get_strategy
+    from .continual.protocol import Run, run_continual
+    from .report import table_all_metrics, write_report
+
+    methods = available() if a.methods == "all" else [m.strip() for m in (a.methods or a.method).split(",") if m.strip()]
+    for m in methods:
+        get_strategy(m)  # an unknown name fails before anything is built
+    params = _parse_sets(a.set)
+    if len(methods) > 1:
+        from .continual import get_strategy as _gs
+
+        orphan = [k for k in params if not any(k in _gs(m).defaults for m in methods)]
+        if orphan:
+            raise VlnclError(f"--set {', '.join(orphan)}: no chosen method has such a parameter")
+    seeds = list(range(a.seed, a.seed + a.seeds))
+    if a.seeds < 1:
+        raise VlnclError(f"--seeds must be >= 1, got {a.seeds}")
+    cfg = PRESET_CONTINUAL[a.preset]
+    if a.iterations:
+        cfg = replace(cfg, iterations=a.iterations)
+    t0 = time.perf_counter()
+    inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=0, progress=not a.quiet)
+    base = Path(a.base) if a.base else base_checkpoint_path(a.workdir, a.preset)
+    if not a.base and not base_is_complete(base, a.preset):
+        print(f"no finished base checkpoint at {base}; training it first (vlncl train-base)", file=sys.stderr)
+        train_base(inp, a.preset, base, progress=not a.quiet)
+    single = len(methods) == 1 and len(seeds) == 1
+    root = Path(a.out) if a.out else Path(a.workdir) / "runs" / (
+        f"cl-{a.preset}-{a.domains}-{methods[0]}-seed{seeds[0]}" if single else f"cl-{a.preset}-{a.domains}")
+    dirs = []
+    for m in methods:
+        for sd in seeds:
+            out = root if single else root / f"{m}-seed{sd}"
+            run = Run(m, a.domains, inp, base, cfg, seed=sd, params=_params_for(m, params, single_method=len(methods) == 1))
+            run_continual(run, out, progress=not a.quiet)
+            dirs.append(out)
+    report = write_report(dirs, root / "report")
+    from .report import load_results
+
+    print(table_all_metrics(load_results(dirs)))
+    print(f"\n{len(dirs)} run(s) in {time.perf_counter() - t0:.0f} s; results: {root}"
+          f"{'/results.json' if single else '/<method>-seed<N>/results.json'}")
+    print(f"report and plots: {report} ({report.parent})")
+    return 0
+
+
+def cmd_report(a: argparse.Namespace) -> int:
+    from .report import load_results, table_transfer, write_report
+
+    path = write_report(a.runs, a.out)
+    print(table_transfer(load_results(a.runs)))
+    print(f"\nreport: {path}")
     return 0
 
 
@@ -377,6 +450,35 @@ def build_parser() -> argparse.ArgumentParser:
     _add_agent_inputs(v)
     _add_common(v, preset=True)
     v.set_defaults(func=cmd_evaluate)
+
+    rc = sub.add_parser("run-continual", help="continual learning over a split's task domains (Dual-SR and baselines)",
+                        description="Learn the split's task domains one after another from the base checkpoint, "
+                                    "evaluating every domain after each; writes RUN/results.json, plots and a report. "
+                                    "With no arguments: Dual-SR on val_unseen of the default benchmark, building "
+                                    "whatever is missing first.")
+    rc.add_argument("--domains", default="val_unseen", choices=["train_seen", "val_seen", "val_unseen"],
+                    help="which split's scenes are the task domains (default: val_unseen)")
+    rc.add_argument("--method", default="dual-sr", help="strategy name (default: dual-sr)")
+    rc.add_argument("--methods", help="comma-separated strategies, or 'all' (overrides --method)")
+    rc.add_argument("--seeds", type=int, default=1, help="how many seeds, from --seed up (default: 1)")
+    rc.add_argument("--seed", type=int, default=0, help="first seed: domain order, batches, memories")
+    rc.add_argument("--out", help="run folder (default: WORKDIR/runs/cl-<preset>-<split>-<method>-seed<N>)")
+    rc.add_argument("--base", help="base checkpoint (default: WORKDIR/runs/base-<preset>-seed0/model.pt, trained if missing)")
+    rc.add_argument("--iterations", type=int, help="iterations per domain (default: the preset's)")
+    rc.add_argument("--set", action="append", metavar="KEY=VALUE", help="a strategy parameter, e.g. --set beta=0.3 (repeatable)")
+    rc.add_argument("--scenes", help="scene-set folder (default: the preset's)")
+    rc.add_argument("--features", help="feature store (default: WORKDIR/features/..., rendered if missing)")
+    rc.add_argument("--data", help="episode folder (default: WORKDIR/data/..., made if missing)")
+    _add_common(rc, preset=True)
+    rc.set_defaults(func=cmd_run_continual)
+
+    rp = sub.add_parser("report", help="Markdown tables and PNG plots comparing run-continual runs",
+                        description="Read results.json of the given runs (folders are searched) and write report.md "
+                                    "with the transfer, max/min and test_unseen tables, and the plots.")
+    rp.add_argument("runs", nargs="+", help="run folders or results.json files")
+    rp.add_argument("--out", default="vlncl-report", help="output folder (default: ./vlncl-report)")
+    rp.add_argument("-q", "--quiet", action="store_true", help="no info logs")
+    rp.set_defaults(func=cmd_report)
 
     c = sub.add_parser("check-scenes", help="check scenes: compile, graph, viewpoints on floor, free edges",
                        description="Re-check every scene of a folder from its files; exit 1 if any check fails.")

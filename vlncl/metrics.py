@@ -127,3 +127,127 @@ def summarise(per_episode: list[dict[str, float]]) -> dict[str, float]:
         v = float(np.mean([e[k] for e in per_episode]))
         out[k] = 100 * v if k in ("sr", "osr", "spl", "ndtw", "sdtw", "cls") else v
     return out
+
+
+# --------------------------------------------------------------------------- continual-learning metrics
+#
+# All take a score matrix R with T + 1 rows and T columns: R[j][i] is the score on
+# domain i (0-based, in the order learned) after learning j domains; row 0 is the
+# base agent. The paper numbers domains from 1, so its SR_j(s_i) is R[j][i - 1].
+
+
+def _matrix(R) -> np.ndarray:
+    R = np.asarray(R, dtype=float)
+    if R.ndim != 2 or R.shape[0] != R.shape[1] + 1 or R.shape[1] < 1:
+        raise ValueError(f"a continual score matrix has T + 1 rows and T >= 1 columns, got shape {R.shape}")
+    return R
+
+
+def seen_transfer(R) -> float:
+    """ST = 1/(T-1) * sum_{i=1}^{T-1} (SR_T(s_i) - SR_i(s_i)) (the paper's Seen Transfer; GEM's BWT on SR).
+
+    How much learning the later domains changed each earlier domain's score,
+    against its score right after it was learned. Negative is forgetting.
+    NaN when T = 1 (nothing was learned after the only domain).
+    """
+    R = _matrix(R)
+    T = R.shape[1]
+    if T < 2:
+        return float("nan")
+    return float(np.mean([R[T, i] - R[i + 1, i] for i in range(T - 1)]))
+
+
+def unseen_transfer(R) -> float:
+    """UT = 1/(T-1) * sum_{i=2}^{T} (SR_{i-1}(s_i) - SR_0(s_i)) (the paper's Unseen Transfer).
+
+    How much the domains learned so far improved each domain before the agent
+    saw it, against the base agent. NaN when T = 1.
+    """
+    R = _matrix(R)
+    T = R.shape[1]
+    if T < 2:
+        return float("nan")
+    return float(np.mean([R[i, i] - R[0, i] for i in range(1, T)]))
+
+
+def backward_transfer(R) -> float:
+    """BWT = mean_{i<T} (R[T][i] - R[i][i]) (Lopez-Paz & Ranzato 2017); equal to ST on SR."""
+    return seen_transfer(R)
+
+
+def forward_transfer(R, baseline=None) -> float:
+    """FWT = mean_{i>=2} (R[i-1][i] - b_i) (Lopez-Paz & Ranzato 2017); b is the base agent's row by default (then FWT = UT)."""
+    R = _matrix(R)
+    T = R.shape[1]
+    b = R[0] if baseline is None else np.asarray(baseline, dtype=float)
+    if T < 2:
+        return float("nan")
+    return float(np.mean([R[i, i] - b[i] for i in range(1, T)]))
+
+
+def forgetting(R) -> float:
+    """Forgetting = mean_{i<T} (max_{1<=l<T} R[l][i] - R[T][i]) (Chaudhry et al. 2018, the max-based one).
+
+    The maximum runs over the rows after the first domain and before the last
+    (l in 1..T-1, as Chaudhry et al. do), so the base agent's row does not count.
+    NaN when T = 1.
+    """
+    R = _matrix(R)
+    T = R.shape[1]
+    if T < 2:
+        return float("nan")
+    return float(np.mean([R[1:T, i].max() - R[T, i] for i in range(T - 1)]))
+
+
+def average_accuracy(R) -> float:
+    """ACC = mean_i R[T][i]: the score on every domain after the whole stream."""
+    R = _matrix(R)
+    return float(R[-1].mean())
+
+
+def seen_curve(R) -> list[float]:
+    """After each domain j = 1..T, the mean score over the domains learned so far (the seen part, S_seen^j)."""
+    R = _matrix(R)
+    return [float(R[j, :j].mean()) for j in range(1, R.shape[0])]
+
+
+def unseen_curve(R) -> list[float]:
+    """After each domain j = 0..T-1, the mean score over the domains not learned yet (the unseen part, S_unseen^j)."""
+    R = _matrix(R)
+    T = R.shape[1]
+    return [float(R[j, j:].mean()) for j in range(T)]
+
+
+def max_min_table(sr, osr, part: str) -> dict[str, float]:
+    """The paper's Table 4 for one split: Init, Max and Min of SR and OSR.
+
+    Init is the base agent's mean over every domain (row 0). Max and Min run over
+    the curve of the split's part as domains are learned: the ``seen`` part for
+    the seen splits (forgetting), the ``unseen`` part for val_unseen (transfer).
+    The paper does not define the curve; this is our reading of its Figure 2.
+    """
+    curve = seen_curve if part == "seen" else unseen_curve
+    if part not in ("seen", "unseen"):
+        raise ValueError(f"part must be 'seen' or 'unseen', got {part!r}")
+    out = {}
+    for name, R in (("sr", sr), ("osr", osr)):
+        R = _matrix(R)
+        c = curve(R)
+        out[f"init_{name}"] = float(R[0].mean())
+        out[f"max_{name}"] = float(max(c))
+        out[f"min_{name}"] = float(min(c))
+    return out
+
+
+def continual_metrics(matrices: dict, part: str) -> dict:
+    """ST, UT, BWT, FWT, forgetting and ACC on the SR matrix, and the max/min table; ``matrices`` maps metric -> matrix."""
+    sr = matrices["sr"]
+    return {
+        "st": seen_transfer(sr),
+        "ut": unseen_transfer(sr),
+        "bwt": backward_transfer(sr),
+        "fwt": forward_transfer(sr),
+        "forgetting": forgetting(sr),
+        "acc": average_accuracy(sr),
+        "max_min": max_min_table(sr, matrices["osr"], part),
+    }

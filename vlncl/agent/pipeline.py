@@ -15,7 +15,7 @@ from ..config import features_path, get_preset, scenes_for
 # Per-preset sizes of the model and the training budget.
 PRESET_TRAIN = {
     "tiny": dict(model=dict(hidden=64, heads=4, text_layers=1, cross_layers=2), train=dict(iterations=60, batch_size=8, eval_every=30, eval_episodes=60, ckpt_every=30)),
-    "default": dict(model=dict(hidden=128, heads=4, text_layers=2, cross_layers=2), train=dict(iterations=700, batch_size=16, eval_every=350, eval_episodes=150, ckpt_every=50)),
+    "default": dict(model=dict(hidden=128, heads=4, text_layers=2, cross_layers=2), train=dict(iterations=900, batch_size=16, eval_every=450, eval_episodes=150, ckpt_every=50)),
     "paper": dict(model=dict(hidden=256, heads=8, text_layers=3, cross_layers=4), train=dict(iterations=20000, batch_size=32, eval_every=1000, eval_episodes=0, ckpt_every=500)),
 }
 
@@ -44,6 +44,15 @@ def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, fe
     sc = Path(scenes) if scenes else scenes_for(preset, workdir, progress)
     res, vfov = preset.resolution, preset.vfov
     feats = Path(features) if features else features_path(workdir, list_jobs(sc)[1], encoder, res, vfov)
+    if features and feats.is_file():
+        # A store given explicitly sets the view settings (a checkpoint trained on it expects them).
+        from ..features.store import read_settings
+
+        try:
+            st = read_settings(feats)
+        except OSError:
+            st = {}  # not HDF5: opening the store later says so, naming the file
+        res, vfov, encoder = int(st.get("resolution", res)), float(st.get("vfov", vfov)), str(st.get("encoder", encoder))
     if need_features and not feats.is_file():
         from ..features.encoders import Encoder
 
@@ -77,3 +86,37 @@ def write_json(path: Path, obj) -> None:
 
 def resolved(inp: Inputs) -> dict:
     return {k: str(v) for k, v in asdict(inp).items()}
+
+
+def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool = False, iterations: int | None = None,
+               observations: str = "store", progress: bool = True) -> dict:
+    """Train (or resume) the preset's base agent into checkpoint ``out``; writes ``config.json`` beside it."""
+    import json
+
+    from ..data.r2r import load_episodes
+    from ..data.tokenizer import Tokenizer
+    from .model import ModelConfig
+    from .trainer import TrainConfig, train
+
+    sizes = PRESET_TRAIN[preset]
+    tcfg = TrainConfig(**{**sizes["train"], "seed": seed, "blind": blind, **({"iterations": iterations} if iterations else {})})
+    env = build_env(inp, observations, tcfg.max_actions)
+    tok = Tokenizer.load(inp.data / "vocab.txt")
+    mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim or 1280, **sizes["model"])
+    eps = {sp: load_episodes(inp.data / f"R2R_{sp}.json", env.graphs) for sp in ("train", "val_seen", "val_unseen")}
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    write_json(out.parent / "config.json", {"train": json.loads(json.dumps(asdict(tcfg))), "model": asdict(mcfg),
+                                             "inputs": resolved(inp), "preset": preset})
+    return train(mcfg, tcfg, env, tok, eps["train"], out, val={"val_seen": eps["val_seen"], "val_unseen": eps["val_unseen"]},
+                 progress=progress)
+
+
+def base_is_complete(path: Path, preset: str) -> bool:
+    """Whether a base checkpoint exists and finished the preset's iterations."""
+    from .trainer import load_checkpoint
+
+    if not Path(path).is_file():
+        return False
+    st = load_checkpoint(path)
+    return int(st.get("step", 0)) >= int(st.get("train_config", {}).get("iterations", PRESET_TRAIN[preset]["train"]["iterations"]))

@@ -146,25 +146,50 @@ def target_cell(model_grid: torch.Tensor, start_xy: np.ndarray, goal_xy: np.ndar
     return int(torch.argmin(((model_grid - rel) ** 2).sum(-1)))
 
 
+def action_keys(cands, hists, obs, C: int) -> list[list[str | None]]:
+    """Per agent, what each position of the padded action space means: ``STOP``, a viewpoint id, or None (invalid)."""
+    H = obs["hist_mask"].shape[1]
+    ok = (obs["hist_mask"] & obs["hist_action_mask"]).tolist()
+    out = []
+    for b in range(len(cands)):
+        row = [STOP] + [c.viewpoint for c in cands[b]] + [None] * (C - len(cands[b]))
+        row += [hists[b][k] if k < len(hists[b]) and ok[b][k] else None for k in range(H)]
+        out.append(row)
+    return out
+
+
+STOP = "STOP"
+
+
 def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: torch.Tensor, dists: dict,
-            mode: str, weights: LossWeights | None = None, generator: torch.Generator | None = None) -> dict:
+            mode: str, weights: LossWeights | None = None, generator: torch.Generator | None = None,
+            collect: bool = False) -> dict:
     """Run one batch; returns trajectories and (for teacher/sample modes) the losses.
 
     Args:
         tokens: (B, L) instruction ids.
         dists: scan -> :class:`Geodesic`.
         mode: ``teacher``, ``sample`` or ``greedy``.
+        collect: also return ``steps``: per decision, ``(logits, action keys, active)``
+            (see :func:`action_keys`), for strategies that distil or score actions.
+
+    Teacher and sample modes also return ``episode_ce`` (B,): each episode's mean
+    cross-entropy to the teacher over its steps (its action perplexity is the exp).
     """
     states = env.reset(episodes)
     text = model.encode_text(tokens)
+    fmask = model.feature_mask(len(states), generator)
     goals = [e["path"][-1] for e in episodes]
-    il, ht, tl, logps, rewards, alive_mask = [], [], [], [], [], []
+    il, ht, tl, logps, rewards, alive_mask, steps = [], [], [], [], [], [], []
     B = len(states)
+    ce_sum, ce_n = torch.zeros(B), torch.zeros(B)
     for step in range(env.max_actions):
         active = [not s.done for s in states]
         if not any(active):
             break
         obs, cands, hists = batcher.build(states, step)
+        if fmask is not None:
+            obs["feat_mask"] = fmask
         out = model(text, obs)
         logits = out["logits"]  # (B, 1 + C + H)
         if torch.isnan(logits).any():
@@ -174,8 +199,12 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
         # Map the teacher's candidate index into the padded layout.
         teach_padded = torch.tensor([t if t <= len(cands[b]) else 1 + C + (t - 1 - len(cands[b])) for b, t in enumerate(teach)])
         act_mask = torch.tensor(active)
+        if collect:
+            steps.append((logits, action_keys(cands, hists, obs, C), list(active)))
         if mode != "greedy":
             ce = F.cross_entropy(logits, teach_padded, reduction="none")
+            ce_sum = ce_sum + ce.detach() * act_mask
+            ce_n = ce_n + act_mask
             il.append((ce * act_mask).sum() / max(1, act_mask.sum()))
             ht_t = torch.tensor([history_teacher(hists[b], dists[s.scan], goals[b]) for b, s in enumerate(states)])
             hce = F.cross_entropy(out["hist_scores"], ht_t, reduction="none")
@@ -225,8 +254,11 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
     for s in states:
         s.done = True
     result = {"trajectories": [list(s.trajectory) for s in states], "states": states}
+    if collect:
+        result["steps"] = steps
     if mode == "greedy":
         return result
+    result["episode_ce"] = ce_sum / ce_n.clamp(min=1)
     w = weights or LossWeights()
     IL = torch.stack(il).mean() if il else torch.zeros(())
     HT = torch.stack(ht).mean() if ht else torch.zeros(())

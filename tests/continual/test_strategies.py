@@ -1,0 +1,115 @@
+"""Registry-driven contract tests (every strategy, the whole protocol on the tiny set) and Dual-SR's own rules."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from vlncl.continual import available
+from vlncl.continual.protocol import MATRIX_METRICS, Run, run_continual
+
+SCHEMA = {"schema_version": int, "method": str, "split": str, "seed": int, "domains": list, "metrics": dict,
+          "test_unseen": dict, "config": dict, "timing": dict}
+
+
+def _flat(model):
+    return torch.cat([p.detach().reshape(-1) for p in model.parameters()])
+
+
+@pytest.mark.parametrize("method", available())
+def test_every_strategy_runs_changes_weights_and_writes_results(method, cl_inputs, cl_base, cl_cfg, tmp_path):
+    run = Run(method, "val_unseen", cl_inputs, cl_base, cl_cfg, seed=0)
+    before = _flat(run.model).clone()
+    res = run_continual(run, tmp_path / method, progress=False)
+    assert not torch.equal(before, _flat(run.model)), f"{method} did not change the weights"
+    on_disk = json.loads((tmp_path / method / "results.json").read_text())
+    assert on_disk == res
+    for k, t in SCHEMA.items():
+        assert isinstance(res[k], t), k
+    T = len(res["domains"])
+    assert T >= 2 and res["method"] == method and res["split"] == "val_unseen"
+    for m in MATRIX_METRICS:
+        M = res[f"{m}_matrix"]
+        assert len(M) == T + 1 and all(len(row) == T for row in M), m
+    assert all(0 <= v <= 100 for row in res["sr_matrix"] for v in row)
+    met = res["metrics"]
+    assert {"st", "ut", "bwt", "fwt", "forgetting", "acc", "max_min"} <= set(met)
+    assert met["st"] == pytest.approx(np.mean([res["sr_matrix"][T][i] - res["sr_matrix"][i + 1][i] for i in range(T - 1)]))
+    assert set(res["test_unseen"]) == {"before", "after"} and "sr" in res["test_unseen"]["after"]
+    assert res["config"]["iterations"] == cl_cfg.iterations and res["config"]["memory_size"] == cl_cfg.memory_size
+    assert (tmp_path / method / "plots" / "sr_matrix.png").stat().st_size > 1000
+    log = [json.loads(line) for line in (tmp_path / method / "log.jsonl").read_text().splitlines()]
+    assert len(log) == T * cl_cfg.iterations
+
+
+# --------------------------------------------------------------------------- Dual-SR
+
+
+@pytest.fixture
+def dual(cl_inputs, cl_base, cl_cfg):
+    return Run("dual-sr", "val_unseen", cl_inputs, cl_base, cl_cfg, seed=0)
+
+
+def _steps(run, j, n):
+    s = run.strategy
+    s.before_domain(j, np.random.default_rng(0))
+    for it in range(n):
+        rng = np.random.default_rng([1, j, it])
+        s.step(j, s.draw(j, rng), rng, torch.Generator().manual_seed(it))
+
+
+def test_alpha_is_meta_learned_and_stays_positive(dual):
+    a0 = {n: a.clone() for n, a in dual.strategy.rates.alpha.items()}
+    _steps(dual, 0, 4)
+    changed = sum(int((a0[n] != a).sum()) for n, a in dual.strategy.rates.alpha.items())
+    total = sum(a.numel() for a in a0.values())
+    assert changed > 0.5 * total, f"only {changed} of {total} learning rates moved"
+    assert all(bool((a > 0).all()) for a in dual.strategy.rates.alpha.values())
+    # some rates went up and some down: the meta-gradient has both signs
+    flat = torch.cat([(a / a0[n]).reshape(-1) for n, a in dual.strategy.rates.alpha.items()])
+    assert flat.max() > 1 and flat.min() < 1
+
+
+def test_fixed_alpha_ablation_keeps_alpha(cl_inputs, cl_base, cl_cfg):
+    run = Run("dual-sr-fixed-alpha", "val_unseen", cl_inputs, cl_base, cl_cfg)
+    _steps(run, 0, 3)
+    assert all(bool((a == cl_cfg.lr).all()) for a in run.strategy.rates.alpha.values())
+
+
+@pytest.mark.parametrize("beta", [0.0, 1.0, 0.25])
+def test_outer_step_interpolates(dual, beta):
+    s = dual.strategy
+    s.before_domain(0, np.random.default_rng(0))
+    theta = dual.ctx.weights_copy()
+    _steps(dual, 0, 2)  # (before_domain again inside: take its start)
+    s.theta_start = theta
+    theta_prime = dual.ctx.weights_copy()
+    s.outer_step(beta)
+    now = dual.ctx.weights_copy()
+    for n in now:
+        assert torch.allclose(now[n], theta[n] + beta * (theta_prime[n] - theta[n]), atol=1e-7)
+    if beta == 1.0:
+        assert all(torch.equal(now[n], theta_prime[n]) for n in now)
+    if beta == 0.0:
+        assert all(torch.equal(now[n], theta[n]) for n in now)
+
+
+def test_dual_sr_replays_only_past_domains_balanced(dual):
+    s = dual.strategy
+    _steps(dual, 0, 2)
+    s.after_domain(0, np.random.default_rng(0))
+    assert list(s.buffer.domains) == [dual.domains[0].scan]
+    assert s.replay(np.random.default_rng(0)), "nothing to replay after the first domain"
+    assert all(t["scan"] == dual.domains[0].scan for t in s.replay(np.random.default_rng(1)))
+
+
+def test_ablations_pin_their_switch(cl_inputs, cl_base, cl_cfg):
+    from vlncl.errors import VlnclError
+
+    with pytest.raises(VlnclError, match="fixes outer"):
+        Run("dual-sr-no-outer", "val_unseen", cl_inputs, cl_base, cl_cfg, params={"outer": True})
+    with pytest.raises(VlnclError, match="no parameter gamma.*beta"):
+        Run("dual-sr", "val_unseen", cl_inputs, cl_base, cl_cfg, params={"gamma": 1.0})

@@ -1,0 +1,322 @@
+"""The VLNCL protocol: ``vlncl run-continual``.
+
+From the base checkpoint (row 0), the split's task domains are learned one after
+another in a seeded order. After each domain every domain of the split is
+evaluated on its held-out episodes, giving the (T + 1) x T matrices of SR, OSR,
+SPL, NE, nDTW and TL. After the stream, test_unseen is evaluated before and
+after continual learning (the paper's Table 2).
+
+Resuming: the run folder holds ``state.pt`` (weights, strategy state, the rows
+so far), written atomically after each domain. Every random draw comes from
+generators seeded by (seed, domain, iteration), so a run killed anywhere and
+started again with the same command redoes the interrupted domain from its
+checkpoint and ends with exactly the results of an uninterrupted run.
+
+The base agent's scores (row 0, and test_unseen before) are the same for every
+method and seed, so they are cached beside the base checkpoint, keyed by the
+checkpoint's hash and the episodes scored.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import time
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from ..errors import VlnclError
+from ..io import atomic_write_bytes, atomic_write_json, read_json
+from .base import Context, ContinualConfig, get_strategy
+
+SPLITS = {"train_seen": "train", "val_seen": "val_seen", "val_unseen": "val_unseen"}
+PART = {"train_seen": "seen", "val_seen": "seen", "val_unseen": "unseen"}
+MATRIX_METRICS = ("sr", "osr", "spl", "ne", "ndtw", "tl")
+SCHEMA_VERSION = 1
+
+
+def _sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def _ids_key(episodes: list[dict]) -> str:
+    return hashlib.md5(json.dumps(sorted(str(e["path_id"]) for e in episodes)).encode()).hexdigest()[:16]
+
+
+class EvalCache:
+    """Scores of the base checkpoint, shared by every run that starts from it (a JSON file beside it)."""
+
+    def __init__(self, checkpoint: Path):
+        self.path = Path(checkpoint).parent / "eval-cache.json"
+        self.sha = _sha256(Path(checkpoint))
+        try:
+            self.data = read_json(self.path, "evaluation cache") if self.path.is_file() else {}
+        except VlnclError:
+            self.data = {}  # a damaged cache is only a cache
+
+    def get(self, what: str, episodes: list[dict]):
+        return self.data.get(f"{self.sha}|{what}|{_ids_key(episodes)}")
+
+    def put(self, what: str, episodes: list[dict], value) -> None:
+        self.data[f"{self.sha}|{what}|{_ids_key(episodes)}"] = value
+        atomic_write_json(self.path, self.data)
+
+
+class Run:
+    """Everything one protocol run needs, loaded and checked up front (bad input fails before any training)."""
+
+    def __init__(self, method: str, split: str, inp, base_checkpoint: str | Path, cfg: ContinualConfig,
+                 seed: int = 0, params: dict | None = None):
+        from ..agent.model import ModelConfig, Navigator
+        from ..agent.pipeline import build_env
+        from ..agent.rollout import Batcher, LossWeights
+        from ..agent.trainer import load_checkpoint
+        from ..data.r2r import domains, expand_instructions, load_episodes
+        from ..data.tokenizer import Tokenizer
+        from ..metrics import Geodesic
+
+        self.strategy_cls = get_strategy(method)
+        if split not in SPLITS:
+            raise VlnclError(f"unknown domain split {split!r}; known: {', '.join(SPLITS)}")
+        self.method, self.split, self.seed, self.cfg, self.inp = method, split, seed, cfg, inp
+        self.params = dict(params or {})
+        self.base = Path(base_checkpoint)
+        state = load_checkpoint(self.base)
+        if "model_config" not in state or "model" not in state:
+            raise VlnclError(f"{self.base}: not a train-base checkpoint (no model_config / model)")
+        self.mcfg = ModelConfig(**state["model_config"])
+        self.max_actions = int(state.get("train_config", {}).get("max_actions", 15))
+        self.env = build_env(inp, "store", self.max_actions)
+        self.tok = Tokenizer.load(inp.data / "vocab.txt")
+        if len(self.tok) != self.mcfg.vocab_size:
+            raise VlnclError(f"{self.base}: made for a vocabulary of {self.mcfg.vocab_size} words, "
+                             f"but {inp.data / 'vocab.txt'} has {len(self.tok)}; use the episodes it was trained with")
+        if self.env.obs.dim and self.env.obs.dim != self.mcfg.feat_dim:
+            raise VlnclError(f"{self.base}: made for {self.mcfg.feat_dim}-d image features, "
+                             f"but {inp.features} holds {self.env.obs.dim}-d ones")
+        self.model = Navigator(self.mcfg)
+        try:
+            self.model.load_state_dict(state["model"])
+        except RuntimeError as e:
+            raise VlnclError(f"{self.base}: its weights do not fit the model it names ({str(e).splitlines()[0]})") from None
+        path = inp.data / f"R2R_{SPLITS[split]}.json"
+        eps = load_episodes(path, self.env.graphs)
+        if not eps:
+            raise VlnclError(f"{path}: no episodes, so split {split} has no task domains")
+        doms = domains(eps, seed=cfg.data_seed, adapt_ratio=cfg.adapt_ratio)
+        order = np.random.default_rng([seed, 11]).permutation(len(doms))
+        self.domains = [doms[i] for i in order]
+        for d in self.domains:
+            if not d.adapt or not d.held_out:
+                raise VlnclError(f"{path}: domain {d.scan} has an empty adaptation stream or held-out part")
+        test_file = inp.data / "R2R_test_unseen.json"
+        # Genuine R2R ships test_unseen without paths, so a data folder may lack it: then Table 2 is skipped.
+        self.test = load_episodes(test_file, self.env.graphs) if test_file.is_file() else []
+        items = [t for d in self.domains for t in expand_instructions(d.adapt)]
+        scans = sorted({e["scan"] for e in eps} | {e["scan"] for e in self.test})
+        self.dists = {s: Geodesic(self.env.graphs[s]) for s in scans}
+        self.batcher = Batcher(self.env, self.mcfg.feat_dim)
+        self.ctx = Context(self.model, self.env, self.batcher, self.tok, self.dists, LossWeights(), cfg,
+                           self.domains, {t["instr_id"]: t for t in items})
+        self.strategy = self.strategy_cls(self.ctx, self.params)
+        self.cache = EvalCache(self.base)
+
+    def fingerprint(self) -> dict:
+        """What makes two runs the same run (a resumed run must match it)."""
+        return {"method": self.method, "split": self.split, "seed": self.seed, "config": asdict(self.cfg),
+                "params": self.strategy.resolved_params(), "base_checkpoint_sha256": self.cache.sha,
+                "data": str(self.inp.data), "features": str(self.inp.features), "domains": [d.scan for d in self.domains]}
+
+    # ------------------------------------------------------------------ evaluation
+    def _evaluate(self, episodes: list[dict]) -> dict:
+        """Greedy evaluation (summary metrics) of the current weights on some episodes."""
+        from ..agent.trainer import evaluate
+
+        m, _ = evaluate(self.model, self.env, self.batcher, self.tok, episodes, batch_size=self.cfg.eval_batch)
+        return m
+
+    def evaluate_row(self, base: bool = False) -> list[dict]:
+        row = []
+        for d in self.domains:
+            m = self.cache.get(f"domain:{d.scan}", d.held_out) if base else None
+            if m is None:
+                m = self._evaluate(d.held_out)
+                if base:
+                    self.cache.put(f"domain:{d.scan}", d.held_out, m)
+            row.append(m)
+        return row
+
+    def evaluate_test(self, base: bool) -> dict | None:
+        if not self.test:
+            return None
+        m = self.cache.get("test_unseen", self.test) if base else None
+        if m is None:
+            m = self._evaluate(self.test)
+            if base:
+                self.cache.put("test_unseen", self.test, m)
+        return m
+
+
+def _rows_to_matrices(rows: list[list[dict]]) -> dict[str, list[list[float]]]:
+    return {k: [[float(m[k]) for m in row] for row in rows] for k in MATRIX_METRICS}
+
+
+def _save_state(path: Path, run: Run, rows, done: int, log_lines: int, timing: dict) -> None:
+    state = {"fingerprint": json.dumps(run.fingerprint(), sort_keys=True), "done": done, "rows": json.dumps(rows),
+             "log_lines": log_lines, "timing": json.dumps(timing),
+             "model": {k: v.detach().clone() for k, v in run.model.state_dict().items()},
+             "strategy": _split_state(run.strategy.state_dict())}
+    buf = io.BytesIO()
+    torch.save(state, buf)
+    atomic_write_bytes(path, buf.getvalue())
+
+
+def _split_state(sd: dict) -> dict:
+    """Tensors stay tensors; everything else goes through JSON (weights_only loading accepts both)."""
+    out = {}
+    for k, v in sd.items():
+        if isinstance(v, torch.Tensor) or (isinstance(v, dict) and v and all(isinstance(x, torch.Tensor) for x in v.values())):
+            out[k] = v
+        else:
+            out[k] = {"__json__": json.dumps(v)}
+    return out
+
+
+def _join_state(sd: dict) -> dict:
+    return {k: json.loads(v["__json__"]) if isinstance(v, dict) and "__json__" in v else v for k, v in sd.items()}
+
+
+def run_continual(run: Run, out: str | Path, progress: bool = True, stop_after: int | None = None) -> dict | None:
+    """Run (or resume, or just return) the protocol into folder ``out``; returns the results dict.
+
+    Args:
+        stop_after: stop after this many domains of this call (to test resuming); returns None then.
+    """
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    res_path, state_path, log_path = out / "results.json", out / "state.pt", out / "log.jsonl"
+    fp = run.fingerprint()
+    if res_path.is_file():
+        old = read_json(res_path, "results file")
+        if old.get("fingerprint") == fp:
+            return old
+        raise VlnclError(f"{res_path}: a finished run with other settings ({_fp_diff(old.get('fingerprint', {}), fp)}); "
+                         f"choose another --out")
+    T = len(run.domains)
+    timing = {"train_s": 0.0, "eval_s": 0.0}
+    if state_path.is_file():
+        try:
+            st = torch.load(state_path, map_location="cpu", weights_only=True)
+        except Exception as e:  # unpickling errors come in many types
+            raise VlnclError(f"{state_path}: not a readable run state ({type(e).__name__}: {e}); delete it to start over") from None
+        saved = json.loads(st["fingerprint"])
+        if saved != fp:
+            raise VlnclError(f"{state_path}: a run with other settings ({_fp_diff(saved, fp)}); choose another --out")
+        run.model.load_state_dict(st["model"])
+        run.strategy.load_state_dict(_join_state(st["strategy"]))
+        rows, done, timing = json.loads(st["rows"]), int(st["done"]), json.loads(st["timing"])
+        lines = log_path.read_text().splitlines()[: st["log_lines"]] if log_path.is_file() else []
+        log_path.write_text("".join(line + "\n" for line in lines))
+        log_lines = len(lines)
+    else:
+        t = time.perf_counter()
+        rows, done, log_lines = [run.evaluate_row(base=True)], 0, 0
+        timing["eval_s"] += time.perf_counter() - t
+        log_path.write_text("")
+        _save_state(state_path, run, rows, 0, 0, timing)
+    from tqdm import tqdm
+
+    bar = tqdm(total=T * run.cfg.iterations, initial=done * run.cfg.iterations, desc=f"{run.method} {run.split}",
+               disable=not progress)
+    ran = 0
+    for j in range(done, T):
+        t0 = time.perf_counter()
+        torch.manual_seed(int(np.random.default_rng([run.seed, 100, j]).integers(2**31)))
+        run.strategy.before_domain(j, np.random.default_rng([run.seed, 100, j]))
+        with open(log_path, "a") as logf:
+            for it in range(run.cfg.iterations):
+                rng = np.random.default_rng([run.seed, 101, j, it])
+                gen = torch.Generator().manual_seed(int(rng.integers(2**31)))
+                torch.manual_seed(int(rng.integers(2**31)))  # dropout draws from the global RNG
+                new = run.strategy.draw(j, rng)
+                logs = run.strategy.step(j, new, rng, gen)
+                logf.write(json.dumps({"domain": j, "scan": run.domains[j].scan, "iter": it,
+                                       **{k: round(float(v), 6) for k, v in logs.items()}}) + "\n")
+                log_lines += 1
+                bar.set_postfix(domain=f"{j + 1}/{T}", loss=f"{logs.get('il', logs.get('rl', 0.0)):.3f}")
+                bar.update()
+            torch.manual_seed(int(np.random.default_rng([run.seed, 102, j]).integers(2**31)))
+            run.strategy.after_domain(j, np.random.default_rng([run.seed, 102, j]))
+        t1 = time.perf_counter()
+        rows.append(run.evaluate_row())
+        timing["train_s"] += t1 - t0
+        timing["eval_s"] += time.perf_counter() - t1
+        _save_state(state_path, run, rows, j + 1, log_lines, timing)
+        ran += 1
+        if stop_after is not None and ran >= stop_after and j + 1 < T:
+            bar.close()
+            return None
+    bar.close()
+    t = time.perf_counter()
+    test_before, test_after = run.evaluate_test(base=True), run.evaluate_test(base=False)
+    timing["eval_s"] += time.perf_counter() - t
+    results = build_results(run, rows, test_before, test_after, timing)
+    atomic_write_json(res_path, results)
+    try:
+        from ..report import plot_run
+
+        plot_run(results, out / "plots")
+    except ImportError:
+        pass
+    return results
+
+
+def build_results(run: Run, rows, test_before: dict, test_after: dict, timing: dict) -> dict:
+    from ..metrics import continual_metrics, seen_transfer, unseen_transfer
+
+    mats = _rows_to_matrices(rows)
+    metrics = continual_metrics(mats, PART[run.split])
+    metrics["by_metric"] = {k: {"st": seen_transfer(mats[k]), "ut": unseen_transfer(mats[k])} for k in ("sr", "osr", "spl", "ne")}
+    res = {
+        "schema_version": SCHEMA_VERSION,
+        "method": run.method,
+        "split": run.split,
+        "part": PART[run.split],
+        "seed": run.seed,
+        "domains": [d.scan for d in run.domains],
+        "held_out_episodes": [len(d.held_out) for d in run.domains],
+        "adapt_episodes": [len(d.adapt) for d in run.domains],
+        **{f"{k}_matrix": v for k, v in mats.items()},
+        "metrics": metrics,
+        "test_unseen": {"before": test_before, "after": test_after},
+        "config": {**asdict(run.cfg), "params": run.strategy.resolved_params(), "base_checkpoint": str(run.base),
+                   "max_actions": run.max_actions, "optimizer": "SGD (per-element learned alpha for lamaml / dual-sr)"},
+        "fingerprint": run.fingerprint(),
+        "timing": {k: round(v, 2) for k, v in timing.items()},
+    }
+    return _finite(json.loads(json.dumps(res)))
+
+
+def _finite(x):
+    """NaN (e.g. ST of a one-domain stream) becomes null, so results.json is strict JSON."""
+    if isinstance(x, float):
+        return None if x != x else x
+    if isinstance(x, dict):
+        return {k: _finite(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [_finite(v) for v in x]
+    return x
+
+
+def _fp_diff(a: dict, b: dict) -> str:
+    keys = sorted(set(a) | set(b))
+    diff = [k for k in keys if a.get(k) != b.get(k)]
+    return "differs in " + ", ".join(diff) if diff else "unreadable"

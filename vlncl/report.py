@@ -1,0 +1,274 @@
+"""``vlncl report``: Markdown tables and PNG plots from ``run-continual`` results.
+
+Tables (mean +- std over seeds where a method has several):
+
+* the paper's Table 3: methods x (ST train seen, ST val seen, UT val unseen);
+* every continual metric per split: ST, UT, BWT, FWT, forgetting, ACC;
+* the paper's Table 4: Init, Max and Min of SR and OSR per split;
+* the paper's Table 2: test_unseen before and after continual learning.
+
+Plots: the paper's Figure 2 (SR on the seen / unseen part of each split as
+domains are learned, one line per method) and a heatmap of each run's SR matrix.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+
+from .errors import VlnclError
+from .io import atomic_write_text, read_json
+
+SPLIT_ORDER = ("train_seen", "val_seen", "val_unseen")
+
+
+def find_results(paths: list[str | Path]) -> list[Path]:
+    """``results.json`` files: given directly, in a run folder, or anywhere below a folder."""
+    out: list[Path] = []
+    for p in map(Path, paths):
+        if p.is_file():
+            out.append(p)
+        elif (p / "results.json").is_file():
+            out.append(p / "results.json")
+        elif p.is_dir():
+            out += sorted(p.rglob("results.json"))
+        else:
+            raise VlnclError(f"{p}: no such run folder or results file")
+    if not out:
+        raise VlnclError(f"no results.json under {', '.join(map(str, paths))} (runs write it when they finish)")
+    return out
+
+
+REQUIRED = ("method", "split", "seed", "domains", "sr_matrix", "osr_matrix", "metrics", "test_unseen")
+
+
+def load_results(paths: list[str | Path]) -> list[dict]:
+    res = []
+    for f in find_results(paths):
+        r = read_json(f, "results file")
+        missing = [k for k in REQUIRED if not isinstance(r, dict) or k not in r]
+        if missing:
+            raise VlnclError(f"{f}: not a run-continual results file (missing {', '.join(missing)})")
+        r["_path"] = str(f)
+        res.append(r)
+    return res
+
+
+def _stat(values: list) -> tuple[float, float, int]:
+    v = [x for x in values if x is not None and not (isinstance(x, float) and math.isnan(x))]
+    if not v:
+        return float("nan"), float("nan"), 0
+    return float(np.mean(v)), float(np.std(v)) if len(v) > 1 else 0.0, len(v)
+
+
+def fmt(values: list, signed: bool = False) -> str:
+    m, s, n = _stat(values)
+    if n == 0:
+        return "–"
+    f = "{:+.2f}" if signed else "{:.2f}"
+    return f.format(m) + (f" ± {s:.2f}" if n > 1 else "")
+
+
+def _methods(results: list[dict]) -> list[str]:
+    from .continual import available
+
+    known = available()
+    names = {r["method"] for r in results}
+    return [m for m in known if m in names] + sorted(names - set(known))
+
+
+def group(results: list[dict]) -> dict[tuple[str, str], list[dict]]:
+    g: dict[tuple[str, str], list[dict]] = defaultdict(list)
+    for r in results:
+        g[(r["method"], r["split"])].append(r)
+    return g
+
+
+def _test(r: dict, when: str, key: str):
+    """A test_unseen figure, or None when the run had no test_unseen episodes."""
+    t = (r.get("test_unseen") or {}).get(when)
+    return None if t is None else t.get(key)
+
+
+def table_transfer(results: list[dict]) -> str:
+    """The paper's Table 3."""
+    g = group(results)
+    lines = ["| Method | ST train seen | ST val seen | UT val unseen | seeds |", "|---|---|---|---|---|"]
+    for m in _methods(results):
+        cells = [fmt([r["metrics"]["st"] for r in g.get((m, "train_seen"), [])], True),
+                 fmt([r["metrics"]["st"] for r in g.get((m, "val_seen"), [])], True),
+                 fmt([r["metrics"]["ut"] for r in g.get((m, "val_unseen"), [])], True)]
+        seeds = max((len(g.get((m, s), [])) for s in SPLIT_ORDER), default=0)
+        lines.append(f"| {m} | " + " | ".join(cells) + f" | {seeds} |")
+    return "\n".join(lines)
+
+
+def table_all_metrics(results: list[dict]) -> str:
+    g = group(results)
+    lines = ["| Method | Split | ST (=BWT) | UT (=FWT) | Forgetting | ACC | SR before → after (test unseen) |",
+             "|---|---|---|---|---|---|---|"]
+    for s in SPLIT_ORDER:
+        for m in _methods(results):
+            rs = g.get((m, s))
+            if not rs:
+                continue
+            met = [r["metrics"] for r in rs]
+            tb = fmt([_test(r, "before", "sr") for r in rs])
+            ta = fmt([_test(r, "after", "sr") for r in rs])
+            lines.append(f"| {m} | {s} | {fmt([x['st'] for x in met], True)} | {fmt([x['ut'] for x in met], True)} | "
+                         f"{fmt([x['forgetting'] for x in met])} | {fmt([x['acc'] for x in met])} | {tb} → {ta} |")
+    return "\n".join(lines)
+
+
+def table_max_min(results: list[dict]) -> str:
+    """The paper's Table 4: Init / Max / Min of SR and OSR per split."""
+    g = group(results)
+    splits = [s for s in SPLIT_ORDER if any(k[1] == s for k in g)]
+    head = "| Method | Type | " + " | ".join(f"{s} SR | {s} OSR" for s in splits) + " |"
+    lines = [head, "|---|---|" + "---|---|" * len(splits)]
+    for m in _methods(results):
+        if not any((m, s) in g for s in splits):
+            continue
+        for kind in ("init", "max", "min"):
+            cells = []
+            for s in splits:
+                rs = g.get((m, s), [])
+                cells += [fmt([r["metrics"]["max_min"][f"{kind}_sr"] for r in rs]),
+                          fmt([r["metrics"]["max_min"][f"{kind}_osr"] for r in rs])]
+            lines.append(f"| {m} | {kind.capitalize()} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def table_test_unseen(results: list[dict]) -> str:
+    """The paper's Table 2: test_unseen before and after continual learning (per method and split)."""
+    g = group(results)
+    keys = ("tl", "ne", "osr", "sr", "spl")
+    lines = ["| Method | Split | When | TL | NE | OSR | SR | SPL |", "|---|---|---|---|---|---|---|---|"]
+    for s in SPLIT_ORDER:
+        for m in _methods(results):
+            rs = g.get((m, s))
+            if not rs:
+                continue
+            for when in ("before", "after"):
+                cells = [fmt([_test(r, when, k) for r in rs]) for k in keys]
+                lines.append(f"| {m} | {s} | {when} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+# --------------------------------------------------------------------------- plots
+
+
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _curve(r: dict) -> tuple[list[int], list[float]]:
+    from .metrics import seen_curve, unseen_curve
+
+    R = r["sr_matrix"]
+    if r["split"] == "val_unseen":
+        c = unseen_curve(R)
+        return list(range(len(c))), c
+    c = seen_curve(R)
+    return list(range(1, len(c) + 1)), c
+
+
+def plot_curves(results: list[dict], out: Path) -> list[Path]:
+    """Figure 2: per split, SR on its seen (train/val seen) or unseen (val unseen) part as domains are learned."""
+    plt = _plt()
+    g = group(results)
+    files = []
+    for s in SPLIT_ORDER:
+        ms = [m for m in _methods(results) if (m, s) in g]
+        if not ms:
+            continue
+        fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=120)
+        for m in ms:
+            curves = [_curve(r) for r in g[(m, s)]]
+            n = min(len(c[1]) for c in curves)
+            x = curves[0][0][:n]
+            y = np.mean([c[1][:n] for c in curves], axis=0)
+            ax.plot(x, y, marker="o", ms=3, label=m)
+        part = "unseen" if s == "val_unseen" else "seen"
+        ax.set_xlabel("domains learned")
+        ax.set_ylabel(f"SR on the {part} domains (%)")
+        ax.set_title(f"{s}: SR on the {part} part as domains are learned")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, ncol=2)
+        fig.tight_layout()
+        f = out / f"curve_{s}.png"
+        fig.savefig(f)
+        plt.close(fig)
+        files.append(f)
+    return files
+
+
+def plot_heatmap(r: dict, path: Path) -> Path:
+    plt = _plt()
+    R = np.asarray(r["sr_matrix"], dtype=float)
+    fig, ax = plt.subplots(figsize=(max(4.0, 0.45 * R.shape[1] + 2), max(3.0, 0.35 * R.shape[0] + 1.5)), dpi=120)
+    im = ax.imshow(R, vmin=0, vmax=100, cmap="viridis", aspect="auto")
+    ax.set_xlabel("domain (in the order learned)")
+    ax.set_ylabel("domains learned (0 = base agent)")
+    ax.set_title(f"SR matrix: {r['method']}, {r['split']}, seed {r['seed']}", fontsize=9)
+    if R.shape[1] <= 12:
+        for j in range(R.shape[0]):
+            for i in range(R.shape[1]):
+                ax.text(i, j, f"{R[j, i]:.0f}", ha="center", va="center", fontsize=7, color="w" if R[j, i] < 60 else "k")
+    fig.colorbar(im, ax=ax, label="SR (%)")
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def plot_run(r: dict, out: Path) -> list[Path]:
+    """One run's plots: its curve and its SR heatmap (run-continual writes them into RUN/plots/)."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    return plot_curves([r], out) + [plot_heatmap(r, out / "sr_matrix.png")]
+
+
+def write_report(paths: list[str | Path], out: str | Path) -> Path:
+    """Writes ``out/report.md`` and its PNGs; returns the Markdown path."""
+    results = load_results(paths)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    curves = plot_curves(results, out)
+    heat = []
+    seen = set()
+    for r in sorted(results, key=lambda r: (r["split"], r["method"], r["seed"])):
+        k = (r["method"], r["split"])
+        if k in seen:
+            continue
+        seen.add(k)
+        heat.append(plot_heatmap(r, out / f"sr_matrix_{r['split']}_{r['method']}.png"))
+    n_seeds = sorted({len(v) for v in group(results).values()})
+    md = [
+        "# VLNCL report", "",
+        f"{len(results)} run(s); seeds per method and split: {', '.join(map(str, n_seeds))}. "
+        "Values are mean ± std over seeds (std only where there are several). "
+        "ST and UT are on SR, in percentage points (the paper's definitions; see vlncl/metrics.py).", "",
+        "## Seen and unseen transfer (the paper's Table 3)", "", table_transfer(results), "",
+        "## Every continual metric", "", table_all_metrics(results), "",
+        "## Max / min tracking (the paper's Table 4)", "",
+        "Init: the base agent over every domain of the split. Max / Min: over the curve of the split's part "
+        "(seen domains for train/val seen, unseen domains for val unseen) as domains are learned.", "",
+        table_max_min(results), "",
+        "## test_unseen before and after continual learning (the paper's Table 2)", "", table_test_unseen(results), "",
+        "## Plots", "",
+        *[f"![{f.stem}]({f.name})" for f in curves + heat], "",
+        "## Runs", "", *[f"- `{r['_path']}`: {r['method']}, {r['split']}, seed {r['seed']}" for r in results], "",
+    ]
+    path = out / "report.md"
+    atomic_write_text(path, "\n".join(md))
+    return path
