@@ -6,7 +6,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 WORKDIR ?= vlncl-work
 
-.PHONY: setup sysdeps demo test test-osmesa test-egl bench clean
+.PHONY: setup sysdeps main demo test test-osmesa test-egl bench clean
 
 setup: sysdeps $(STAMP)
 
@@ -19,7 +19,12 @@ $(STAMP): pyproject.toml constraints.txt
 	$(BIN)/pip install -q -c constraints.txt -e '.[test]'
 	@touch $(STAMP)
 
-# The main job (for now): build the default scene set and draw one of its houses.
+# The main job: Dual-SR over the val_unseen task domains of the default benchmark. It builds whatever is
+# missing first (scenes, features, episodes, the base agent): about an hour on 2 cores from a fresh clone.
+main: setup
+	$(BIN)/vlncl run-continual --domains val_unseen --workdir $(WORKDIR)
+
+# A quick look: build the default scene set and draw one of its houses.
 demo: setup
 	$(BIN)/vlncl build-scenes --set default --workdir $(WORKDIR) --workers 2
 	$(BIN)/vlncl show-scene --scenes $(WORKDIR)/scenes/default-v1-seed0 --scene house00 --out $(WORKDIR)/house00_map.png
@@ -36,6 +41,7 @@ test-egl:
 
 bench: setup
 	$(BIN)/python bench/bench_scenes.py --workdir $(WORKDIR)
+	$(BIN)/python bench/bench_continual.py --workdir $(WORKDIR)
 
 clean:
 	rm -rf $(VENV) $(WORKDIR)

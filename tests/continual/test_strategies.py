@@ -23,6 +23,7 @@ def _flat(model):
 def test_every_strategy_runs_changes_weights_and_writes_results(method, cl_inputs, cl_base, cl_cfg, tmp_path):
     run = Run(method, "val_unseen", cl_inputs, cl_base, cl_cfg, seed=0)
     before = _flat(run.model).clone()
+    base_test = run._evaluate(run.test)  # the base agent on test_unseen, scored here directly
     res = run_continual(run, tmp_path / method, progress=False)
     assert not torch.equal(before, _flat(run.model)), f"{method} did not change the weights"
     on_disk = json.loads((tmp_path / method / "results.json").read_text())
@@ -39,6 +40,8 @@ def test_every_strategy_runs_changes_weights_and_writes_results(method, cl_input
     assert {"st", "ut", "bwt", "fwt", "forgetting", "acc", "max_min"} <= set(met)
     assert met["st"] == pytest.approx(np.mean([res["sr_matrix"][T][i] - res["sr_matrix"][i + 1][i] for i in range(T - 1)]))
     assert set(res["test_unseen"]) == {"before", "after"} and "sr" in res["test_unseen"]["after"]
+    assert res["test_unseen"]["before"] == pytest.approx(base_test)  # 'before' is the base agent, not the final one
+    assert res["test_unseen"]["after"] == pytest.approx(run._evaluate(run.test))  # 'after' is the final weights
     assert res["config"]["iterations"] == cl_cfg.iterations and res["config"]["memory_size"] == cl_cfg.memory_size
     assert (tmp_path / method / "plots" / "sr_matrix.png").stat().st_size > 1000
     log = [json.loads(line) for line in (tmp_path / method / "log.jsonl").read_text().splitlines()]

@@ -169,9 +169,9 @@ def _rows_to_matrices(rows: list[list[dict]]) -> dict[str, list[list[float]]]:
     return {k: [[float(m[k]) for m in row] for row in rows] for k in MATRIX_METRICS}
 
 
-def _save_state(path: Path, run: Run, rows, done: int, log_lines: int, timing: dict) -> None:
+def _save_state(path: Path, run: Run, rows, done: int, log_lines: int, timing: dict, test_before) -> None:
     state = {"fingerprint": json.dumps(run.fingerprint(), sort_keys=True), "done": done, "rows": json.dumps(rows),
-             "log_lines": log_lines, "timing": json.dumps(timing),
+             "log_lines": log_lines, "timing": json.dumps(timing), "test_before": json.dumps(test_before),
              "model": {k: v.detach().clone() for k, v in run.model.state_dict().items()},
              "strategy": _split_state(run.strategy.state_dict())}
     buf = io.BytesIO()
@@ -223,15 +223,18 @@ def run_continual(run: Run, out: str | Path, progress: bool = True, stop_after: 
         run.model.load_state_dict(st["model"])
         run.strategy.load_state_dict(_join_state(st["strategy"]))
         rows, done, timing = json.loads(st["rows"]), int(st["done"]), json.loads(st["timing"])
+        test_before = json.loads(st["test_before"])
         lines = log_path.read_text().splitlines()[: st["log_lines"]] if log_path.is_file() else []
         log_path.write_text("".join(line + "\n" for line in lines))
         log_lines = len(lines)
     else:
         t = time.perf_counter()
+        # The base agent's scores: row 0 and test_unseen before, both taken before any training.
         rows, done, log_lines = [run.evaluate_row(base=True)], 0, 0
+        test_before = run.evaluate_test(base=True)
         timing["eval_s"] += time.perf_counter() - t
         log_path.write_text("")
-        _save_state(state_path, run, rows, 0, 0, timing)
+        _save_state(state_path, run, rows, 0, 0, timing, test_before)
     from tqdm import tqdm
 
     bar = tqdm(total=T * run.cfg.iterations, initial=done * run.cfg.iterations, desc=f"{run.method} {run.split}",
@@ -259,14 +262,14 @@ def run_continual(run: Run, out: str | Path, progress: bool = True, stop_after: 
         rows.append(run.evaluate_row())
         timing["train_s"] += t1 - t0
         timing["eval_s"] += time.perf_counter() - t1
-        _save_state(state_path, run, rows, j + 1, log_lines, timing)
+        _save_state(state_path, run, rows, j + 1, log_lines, timing, test_before)
         ran += 1
         if stop_after is not None and ran >= stop_after and j + 1 < T:
             bar.close()
             return None
     bar.close()
     t = time.perf_counter()
-    test_before, test_after = run.evaluate_test(base=True), run.evaluate_test(base=False)
+    test_after = run.evaluate_test(base=False)
     timing["eval_s"] += time.perf_counter() - t
     results = build_results(run, rows, test_before, test_after, timing)
     atomic_write_json(res_path, results)
