@@ -107,7 +107,7 @@ def test_checkpoint_that_does_not_fit(cl_inputs, cl_base, cl_cfg, tmp_path, caps
     assert rc == 2 and "nope.pt: checkpoint not found" in err
 
 
-def test_empty_domain_is_refused(cl_inputs, cl_base, cl_cfg, tmp_path):
+def test_domains_too_small_to_split(cl_inputs, cl_base, cl_cfg, tmp_path):
     import shutil
 
     data = tmp_path / "data"
@@ -117,7 +117,10 @@ def test_empty_domain_is_refused(cl_inputs, cl_base, cl_cfg, tmp_path):
     keep = [e for e in eps if e["scan"] != scan] + [next(e for e in eps if e["scan"] == scan)]  # one episode left
     (data / "R2R_val_unseen.json").write_text(json.dumps(keep))
     inp = replace(cl_inputs, data=data)
-    with pytest.raises(VlnclError, match=f"domain {scan} has 1 episode"):
+    run = Run("finetune", "val_unseen", inp, cl_base, cl_cfg)  # the one-episode domain is left out, and said so
+    assert run.skipped == [scan] and scan not in [d.scan for d in run.domains] and run.domains
+    (data / "R2R_val_unseen.json").write_text(json.dumps([next(e for e in eps if e["scan"] == scan)]))
+    with pytest.raises(VlnclError, match="every domain has a single episode"):
         Run("finetune", "val_unseen", inp, cl_base, cl_cfg)
     (data / "R2R_val_unseen.json").write_text("[]")
     with pytest.raises(VlnclError, match="no episodes"):

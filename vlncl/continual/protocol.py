@@ -22,6 +22,7 @@ from __future__ import annotations
 import hashlib
 import io
 import json
+import logging
 import time
 from dataclasses import asdict
 from pathlib import Path
@@ -32,6 +33,8 @@ import torch
 from ..errors import VlnclError
 from ..io import atomic_write_bytes, atomic_write_json, read_json
 from .base import Context, ContinualConfig, get_strategy
+
+log = logging.getLogger(__name__)
 
 SPLITS = {"train_seen": "train", "val_seen": "val_seen", "val_unseen": "val_unseen"}
 PART = {"train_seen": "seen", "val_seen": "seen", "val_unseen": "unseen"}
@@ -111,6 +114,18 @@ class Run:
         eps = load_episodes(path, self.env.graphs)
         if not eps:
             raise VlnclError(f"{path}: no episodes, so split {split} has no task domains")
+        # A scene with a single path cannot be split into an adaptation stream and held-out episodes; such
+        # domains are left out of the stream with a warning and listed in results.json (skipped_domains).
+        per_scan: dict[str, int] = {}
+        for e in eps:
+            per_scan[e["scan"]] = per_scan.get(e["scan"], 0) + 1
+        self.skipped = sorted(sc for sc, n in per_scan.items() if n < 2)
+        if self.skipped:
+            log.warning("%s: leaving out domain(s) %s: a domain needs at least 2 episodes (adaptation and held-out)",
+                        path, ", ".join(self.skipped))
+            eps = [e for e in eps if e["scan"] not in self.skipped]
+            if not eps:
+                raise VlnclError(f"{path}: every domain has a single episode; a domain needs at least 2 (adaptation and held-out)")
         doms = domains(eps, seed=cfg.data_seed, adapt_ratio=cfg.adapt_ratio)
         order = np.random.default_rng([seed, 11]).permutation(len(doms))
         self.domains = [doms[i] for i in order]
@@ -297,6 +312,7 @@ def build_results(run: Run, rows, test_before: dict, test_after: dict, timing: d
         "domains": [d.scan for d in run.domains],
         "held_out_episodes": [len(d.held_out) for d in run.domains],
         "adapt_episodes": [len(d.adapt) for d in run.domains],
+        "skipped_domains": run.skipped,
         **{f"{k}_matrix": v for k, v in mats.items()},
         "metrics": metrics,
         "test_unseen": {"before": test_before, "after": test_after},
