@@ -197,7 +197,7 @@ def cmd_train_base(a: argparse.Namespace) -> int:
                   need_features=a.observations == "store")
     out = Path(a.out) if a.out else base_checkpoint_path(a.workdir, a.preset, a.seed, a.blind)
     r = train_base(inp, a.preset, out, seed=a.seed, blind=a.blind, iterations=a.iterations,
-                   observations=a.observations, progress=not a.quiet)
+                   observations=a.observations, progress=not a.quiet, frame=a.frame)
     print(json.dumps({"checkpoint": str(out), "iterations": r["iterations"], "seconds": r["seconds"], "eval": r["eval"]}, indent=1))
     return 0
 
@@ -438,6 +438,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_agent_inputs(t)
     t.add_argument("--out", help="checkpoint (default: WORKDIR/runs/base-<preset>-seed<N>/model.pt); resumes if it exists")
     t.add_argument("--iterations", type=int, help="optimiser steps (default: the preset's)")
+    t.add_argument("--frame", choices=["world", "start"], help="frame of history positions and the target grid "
+                   "(default: the preset's, world; see ModelConfig.frame)")
     t.add_argument("--blind", action="store_true", help="blank the instruction (the instruction-blind baseline)")
     _add_common(t, preset=True)
     t.set_defaults(func=cmd_train_base)

@@ -68,3 +68,24 @@ def test_masked_history_attention_blocks_non_neighbours():
     near[0, 1] += 5.0
     assert torch.allclose(layer(far, allowed)[0, 0], base, atol=1e-6)
     assert not torch.allclose(layer(near, allowed)[0, 0], base, atol=1e-3)
+
+
+def test_start_frame_rotates_by_the_start_heading():
+    """(x right, y forward) of the start heading: a goal straight ahead is +y whatever way the agent faces."""
+    import math
+
+    import numpy as np
+
+    from vlncl.agent.rollout import target_cell, to_start_frame
+
+    for h in (0.0, math.pi / 2, math.pi, 4.0):
+        ahead = np.array([math.sin(h), math.cos(h)]) * 6.0  # 6 m along the heading (clockwise from +y)
+        right = np.array([math.cos(h), -math.sin(h)]) * 6.0
+        assert np.allclose(to_start_frame(ahead, h), [0, 6], atol=1e-5)
+        assert np.allclose(to_start_frame(right, h), [6, 0], atol=1e-5)
+    import torch
+
+    grid = torch.tensor([[x, y] for y in (-6.0, 0.0, 6.0) for x in (-6.0, 0.0, 6.0)])
+    # facing east (pi/2), a goal 6 m east is straight ahead: the cell (0, +6)
+    assert target_cell(grid, np.zeros(2), np.array([6.0, 0.0]), heading=math.pi / 2) == 7
+    assert target_cell(grid, np.zeros(2), np.array([6.0, 0.0])) == 5  # world frame: (+6, 0)

@@ -45,6 +45,11 @@ class ModelConfig:
     max_steps: int = 16  # time-step embeddings (max actions + 1)
     grid: int = 5  # target grid is grid x grid cells
     grid_spacing: float = 6.0  # metres between target cells
+    # Frame of the history positions and the target grid: "world" (x east, y north, relative to the start)
+    # or "start" (x right, y forward of the start heading). Every other input is egocentric, so in the
+    # world frame the target at step 0 depends on the house's orientation, which an agent can only
+    # memorise; "start" is the frame in which an instruction describes where the goal is.
+    frame: str = "world"
 
 
 def sincos_position(xy: torch.Tensor, dim: int, scale: float = 10.0) -> torch.Tensor:

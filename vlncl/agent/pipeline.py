@@ -89,7 +89,7 @@ def resolved(inp: Inputs) -> dict:
 
 
 def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool = False, iterations: int | None = None,
-               observations: str = "store", progress: bool = True) -> dict:
+               observations: str = "store", progress: bool = True, frame: str | None = None) -> dict:
     """Train (or resume) the preset's base agent into checkpoint ``out``; writes ``config.json`` beside it."""
     import json
 
@@ -102,7 +102,7 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
     tcfg = TrainConfig(**{**sizes["train"], "seed": seed, "blind": blind, **({"iterations": iterations} if iterations else {})})
     env = build_env(inp, observations, tcfg.max_actions)
     tok = Tokenizer.load(inp.data / "vocab.txt")
-    mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim or 1280, **sizes["model"])
+    mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim or 1280, **{**sizes["model"], **({"frame": frame} if frame else {})})
     eps = {sp: load_episodes(inp.data / f"R2R_{sp}.json", env.graphs) for sp in ("train", "val_seen", "val_unseen")}
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)

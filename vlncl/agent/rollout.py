@@ -141,8 +141,19 @@ def history_teacher(hist, dist: Geodesic, goal: str) -> int:
     return int(np.argmin([dist(v, goal) for v in hist]))
 
 
-def target_cell(model_grid: torch.Tensor, start_xy: np.ndarray, goal_xy: np.ndarray) -> int:
-    rel = torch.tensor(goal_xy - start_xy, dtype=model_grid.dtype)
+def to_start_frame(d: np.ndarray, heading: float) -> np.ndarray:
+    """World offsets (..., 2) -> (x right, y forward) of a heading (clockwise from +y, Matterport's convention)."""
+    c, s = math.cos(heading), math.sin(heading)
+    x, y = d[..., 0], d[..., 1]
+    return np.stack([x * c - y * s, x * s + y * c], axis=-1).astype(np.float32)
+
+
+def target_cell(model_grid: torch.Tensor, start_xy: np.ndarray, goal_xy: np.ndarray, heading: float | None = None) -> int:
+    """The grid cell nearest the goal relative to the start (in the start heading's frame when ``heading`` is given)."""
+    d = np.asarray(goal_xy - start_xy, dtype=np.float32)
+    if heading is not None:
+        d = to_start_frame(d, heading)
+    rel = torch.tensor(d, dtype=model_grid.dtype)
     return int(torch.argmin(((model_grid - rel) ** 2).sum(-1)))
 
 
@@ -179,6 +190,8 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
     states = env.reset(episodes)
     text = model.encode_text(tokens)
     fmask = model.feature_mask(len(states), generator)
+    # Start headings, when the model reads positions in the start frame (ModelConfig.frame).
+    start_frame = [float(e["heading"]) for e in episodes] if getattr(model.cfg, "frame", "world") == "start" else None
     goals = [e["path"][-1] for e in episodes]
     il, ht, tl, logps, rewards, alive_mask, steps = [], [], [], [], [], [], []
     B = len(states)
@@ -190,6 +203,9 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
         obs, cands, hists = batcher.build(states, step)
         if fmask is not None:
             obs["feat_mask"] = fmask
+        if start_frame:
+            obs["hist_xy"] = torch.from_numpy(np.stack([to_start_frame(obs["hist_xy"][b].numpy(), start_frame[b])
+                                                        for b in range(len(states))]))
         out = model(text, obs)
         logits = out["logits"]  # (B, 1 + C + H)
         if torch.isnan(logits).any():
@@ -214,7 +230,8 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
             for b, s in enumerate(states):
                 gph = env.graphs[s.scan]
                 tgt.append(target_cell(grid, np.asarray(gph.nodes[s.trajectory[0]]["position"])[:2],
-                                       np.asarray(gph.nodes[goals[b]]["position"])[:2]))
+                                       np.asarray(gph.nodes[goals[b]]["position"])[:2],
+                                       heading=start_frame[b] if start_frame else None))
             tce = F.cross_entropy(out["target_logits"], torch.tensor(tgt), reduction="none")
             tl.append((tce * act_mask).sum() / max(1, act_mask.sum()))
         if mode == "teacher":

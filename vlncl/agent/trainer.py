@@ -96,7 +96,9 @@ def load_checkpoint(path: Path, mcfg: ModelConfig | None = None) -> dict:
     except Exception as e:  # unpickling errors come in many types
         raise VlnclError(f"{path}: not a readable vlncl checkpoint ({type(e).__name__}: {e})") from None
     if mcfg is not None:
-        saved = state.get("model_config", {})
+        # A field the checkpoint predates takes its default (new fields default to the old behaviour).
+        defaults = asdict(ModelConfig(vocab_size=mcfg.vocab_size))
+        saved = {**defaults, **state.get("model_config", {})}
         diff = [f"{k}: checkpoint {saved.get(k)!r}, expected {v!r}" for k, v in asdict(mcfg).items() if saved.get(k) != v]
         if diff:
             raise VlnclError(f"{path}: made with another model config ({'; '.join(diff)})")
