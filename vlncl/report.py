@@ -181,6 +181,19 @@ def _curve(r: dict) -> tuple[list[int], list[float]]:
     return list(range(1, len(c) + 1)), c
 
 
+def _base_curve(r: dict) -> list[float]:
+    """The base agent (row 0) on the same part of the split at each point of :func:`_curve`, for reference.
+
+    The part changes as domains are learned, so a curve can move only because
+    easier or harder domains enter or leave it; the base line shows that.
+    """
+    R = np.asarray(r["sr_matrix"], dtype=float)
+    T = R.shape[1]
+    if r["split"] == "val_unseen":
+        return [float(R[0, j:].mean()) for j in range(T)]
+    return [float(R[0, :j].mean()) for j in range(1, T + 1)]
+
+
 def plot_curves(results: list[dict], out: Path) -> list[Path]:
     """Figure 2: per split, SR on its seen (train/val seen) or unseen (val unseen) part as domains are learned."""
     plt = _plt()
@@ -197,6 +210,9 @@ def plot_curves(results: list[dict], out: Path) -> list[Path]:
             x = curves[0][0][:n]
             y = np.mean([c[1][:n] for c in curves], axis=0)
             ax.plot(x, y, marker="o", ms=3, label=m)
+        base = [_base_curve(r) for m in ms for r in g[(m, s)]]
+        n = min(len(b) for b in base)
+        ax.plot(x[:n], np.mean([b[:n] for b in base], axis=0), ls="--", color="0.5", label="base agent, same domains")
         part = "unseen" if s == "val_unseen" else "seen"
         ax.set_xlabel("domains learned")
         ax.set_ylabel(f"SR on the {part} domains (%)")
