@@ -28,8 +28,7 @@ def main() -> None:
     ap.add_argument("--iterations", type=int, default=6)
     ap.add_argument("--methods", default="all")
     a = ap.parse_args()
-    from vlncl.agent.pipeline import base_is_complete, prepare, train_base
-    from vlncl.cli import base_checkpoint_path
+    from vlncl.agent.pipeline import base_checkpoint_path, base_is_complete, prepare, train_base
     from vlncl.continual import PRESET_CONTINUAL, available
     from vlncl.continual.protocol import Run
 

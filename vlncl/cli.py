@@ -24,11 +24,16 @@ def _add_common(p: argparse.ArgumentParser, preset: bool = False) -> None:
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bars or info logs")
 
 
-def _add_agent_inputs(p: argparse.ArgumentParser) -> None:
-    """The inputs train-base and evaluate share; each defaults to the preset's, built if missing."""
+def _add_input_paths(p: argparse.ArgumentParser) -> None:
+    """Scenes, features and episodes; each defaults to the preset's, built if missing."""
     p.add_argument("--scenes", help="scene-set folder (default: the preset's)")
     p.add_argument("--features", help="feature store (default: WORKDIR/features/..., rendered if missing)")
     p.add_argument("--data", help="episode folder (default: WORKDIR/data/..., made if missing)")
+
+
+def _add_agent_inputs(p: argparse.ArgumentParser) -> None:
+    """The inputs train-base and evaluate share."""
+    _add_input_paths(p)
     p.add_argument("--seed", type=int, default=0, help="seed (training; and the default episode folder's)")
     p.add_argument("--observations", default="store", choices=["store", "live"], help="features from the store or rendered live")
 
@@ -191,7 +196,7 @@ def cmd_dataset_stats(a: argparse.Namespace) -> int:
 def cmd_train_base(a: argparse.Namespace) -> int:
     import json
 
-    from .agent.pipeline import prepare, train_base
+    from .agent.pipeline import base_checkpoint_path, prepare, train_base
 
     inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed, progress=not a.quiet,
                   need_features=a.observations == "store")
@@ -200,10 +205,6 @@ def cmd_train_base(a: argparse.Namespace) -> int:
                    observations=a.observations, progress=not a.quiet, frame=a.frame)
     print(json.dumps({"checkpoint": str(out), "iterations": r["iterations"], "seconds": r["seconds"], "eval": r["eval"]}, indent=1))
     return 0
-
-
-def base_checkpoint_path(workdir: str | Path, preset: str, seed: int = 0, blind: bool = False) -> Path:
-    return Path(workdir) / "runs" / f"base-{preset}{'-blind' if blind else ''}-seed{seed}" / "model.pt"
 
 
 def cmd_evaluate(a: argparse.Namespace) -> int:
@@ -260,21 +261,28 @@ def _parse_sets(pairs: list[str]) -> dict:
     return out
 
 
-def _params_for(method: str, params: dict, single_method: bool) -> dict:
-    """With one method every --set goes to it (unknown keys are its error); with several, each gets the keys it has."""
+def _params_by_method(methods: list[str], params: dict) -> dict[str, dict]:
+    """The --set parameters each method gets.
+
+    With one method all of them go to it (an unknown key is its error, naming its parameters); with
+    several, each method gets the keys it has, and a key no chosen method has is an error.
+    """
     from .continual import get_strategy
 
-    if single_method:
-        return params
-    cls = get_strategy(method)
-    return {k: v for k, v in params.items() if k in cls.defaults and k not in cls.fixed}
+    if len(methods) == 1:
+        return {methods[0]: params}
+    classes = {m: get_strategy(m) for m in methods}
+    orphan = [k for k in params if not any(k in c.defaults for c in classes.values())]
+    if orphan:
+        raise VlnclError(f"--set {', '.join(orphan)}: no chosen method has such a parameter")
+    return {m: {k: v for k, v in params.items() if k in c.defaults and k not in c.fixed} for m, c in classes.items()}
 
 
 def cmd_run_continual(a: argparse.Namespace) -> int:
     import time
     from dataclasses import replace
 
-    from .agent.pipeline import base_is_complete, prepare, train_base
+    from .agent.pipeline import base_checkpoint_path, base_is_complete, prepare, train_base
     from .continual import PRESET_CONTINUAL, available, get_strategy
     from .continual.protocol import Run, run_continual
     from .report import table_all_metrics, write_report
@@ -282,13 +290,7 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
     methods = available() if a.methods == "all" else [m.strip() for m in (a.methods or a.method).split(",") if m.strip()]
     for m in methods:
         get_strategy(m)  # an unknown name fails before anything is built
-    params = _parse_sets(a.set)
-    if len(methods) > 1:
-        from .continual import get_strategy as _gs
-
-        orphan = [k for k in params if not any(k in _gs(m).defaults for m in methods)]
-        if orphan:
-            raise VlnclError(f"--set {', '.join(orphan)}: no chosen method has such a parameter")
+    params = _params_by_method(methods, _parse_sets(a.set))
     seeds = list(range(a.seed, a.seed + a.seeds))
     if a.seeds < 1:
         raise VlnclError(f"--seeds must be >= 1, got {a.seeds}")
@@ -304,18 +306,15 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
     single = len(methods) == 1 and len(seeds) == 1
     root = Path(a.out) if a.out else Path(a.workdir) / "runs" / (
         f"cl-{a.preset}-{a.domains}-{methods[0]}-seed{seeds[0]}" if single else f"cl-{a.preset}-{a.domains}")
-    dirs = []
+    results = []
     for m in methods:
         for sd in seeds:
             out = root if single else root / f"{m}-seed{sd}"
-            run = Run(m, a.domains, inp, base, cfg, seed=sd, params=_params_for(m, params, single_method=len(methods) == 1))
-            run_continual(run, out, progress=not a.quiet)
-            dirs.append(out)
-    report = write_report(dirs, root / "report")
-    from .report import load_results
-
-    print(table_all_metrics(load_results(dirs)))
-    print(f"\n{len(dirs)} run(s) in {time.perf_counter() - t0:.0f} s; results: {root}"
+            r = run_continual(Run(m, a.domains, inp, base, cfg, seed=sd, params=params[m]), out, progress=not a.quiet)
+            results.append({**r, "_path": str(out / "results.json")})
+    report = write_report(results, root / "report")
+    print(table_all_metrics(results))
+    print(f"\n{len(results)} run(s) in {time.perf_counter() - t0:.0f} s; results: {root}"
           f"{'/results.json' if single else '/<method>-seed<N>/results.json'}")
     print(f"report and plots: {report} ({report.parent})")
     return 0
@@ -324,8 +323,9 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
 def cmd_report(a: argparse.Namespace) -> int:
     from .report import load_results, table_transfer, write_report
 
-    path = write_report(a.runs, a.out)
-    print(table_transfer(load_results(a.runs)))
+    results = load_results(a.runs)
+    path = write_report(results, a.out)
+    print(table_transfer(results))
     print(f"\nreport: {path}")
     return 0
 
@@ -468,9 +468,7 @@ def build_parser() -> argparse.ArgumentParser:
     rc.add_argument("--base", help="base checkpoint (default: WORKDIR/runs/base-<preset>-seed0/model.pt, trained if missing)")
     rc.add_argument("--iterations", type=int, help="iterations per domain (default: the preset's)")
     rc.add_argument("--set", action="append", metavar="KEY=VALUE", help="a strategy parameter, e.g. --set beta=0.3 (repeatable)")
-    rc.add_argument("--scenes", help="scene-set folder (default: the preset's)")
-    rc.add_argument("--features", help="feature store (default: WORKDIR/features/..., rendered if missing)")
-    rc.add_argument("--data", help="episode folder (default: WORKDIR/data/..., made if missing)")
+    _add_input_paths(rc)
     _add_common(rc, preset=True)
     rc.set_defaults(func=cmd_run_continual)
 

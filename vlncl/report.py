@@ -254,9 +254,8 @@ def plot_run(r: dict, out: Path) -> list[Path]:
     return plot_curves([r], out) + [plot_heatmap(r, out / "sr_matrix.png")]
 
 
-def write_report(paths: list[str | Path], out: str | Path) -> Path:
-    """Writes ``out/report.md`` and its PNGs; returns the Markdown path."""
-    results = load_results(paths)
+def write_report(results: list[dict], out: str | Path) -> Path:
+    """Writes ``out/report.md`` and its PNGs for results from :func:`load_results`; returns the Markdown path."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     curves = plot_curves(results, out)

@@ -112,6 +112,11 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
                  progress=progress)
 
 
+def base_checkpoint_path(workdir: str | Path, preset: str, seed: int = 0, blind: bool = False) -> Path:
+    """Where train-base puts a preset's base checkpoint when no --out is given."""
+    return Path(workdir) / "runs" / f"base-{preset}{'-blind' if blind else ''}-seed{seed}" / "model.pt"
+
+
 def base_is_complete(path: Path, preset: str) -> bool:
     """Whether a base checkpoint exists and finished the preset's iterations."""
     from .trainer import load_checkpoint

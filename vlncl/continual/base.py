@@ -60,14 +60,10 @@ class Context:
         self.dists, self.weights, self.cfg = dists, weights, cfg
         self.domains = domains  # list of Domain, in the order learned
         self.items_by_id = items_by_id  # instr_id -> task (adaptation tasks of every domain)
-        self.adapt = [self._items(d.adapt) for d in domains]  # per domain, its adaptation tasks
-        self.params = [(n, p) for n, p in model.named_parameters() if p.requires_grad]
-
-    @staticmethod
-    def _items(episodes):
         from ..data.r2r import expand_instructions
 
-        return expand_instructions(episodes)
+        self.adapt = [expand_instructions(d.adapt) for d in domains]  # per domain, its adaptation tasks
+        self.params = [(n, p) for n, p in model.named_parameters() if p.requires_grad]
 
     def tasks(self, ids: list[str]) -> list[dict]:
         return [self.items_by_id[i] for i in ids]

@@ -24,6 +24,7 @@ import io
 import json
 import logging
 import time
+from collections import Counter
 from dataclasses import asdict
 from pathlib import Path
 
@@ -116,9 +117,7 @@ class Run:
             raise VlnclError(f"{path}: no episodes, so split {split} has no task domains")
         # A scene with a single path cannot be split into an adaptation stream and held-out episodes; such
         # domains are left out of the stream with a warning and listed in results.json (skipped_domains).
-        per_scan: dict[str, int] = {}
-        for e in eps:
-            per_scan[e["scan"]] = per_scan.get(e["scan"], 0) + 1
+        per_scan = Counter(e["scan"] for e in eps)
         self.skipped = sorted(sc for sc, n in per_scan.items() if n < 2)
         if self.skipped:
             log.warning("%s: leaving out domain(s) %s: a domain needs at least 2 episodes (adaptation and held-out)",

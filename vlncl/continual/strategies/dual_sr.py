@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import torch
 
+from ...errors import VlnclError
 from ..base import LearnedRates, Strategy, register
 from ..buffer import DomainBuffer, ReservoirBuffer
 
@@ -56,8 +57,6 @@ class DualSR(Strategy):
     def __init__(self, ctx, params=None):
         super().__init__(ctx, params)
         if self.p["buffer"] not in ("balanced", "reservoir"):
-            from ...errors import VlnclError
-
             raise VlnclError(f"strategy {self.name!r}: buffer must be 'balanced' or 'reservoir', got {self.p['buffer']!r}")
         self.buffer = DomainBuffer(self.cfg.memory_size) if self.p["buffer"] == "balanced" else ReservoirBuffer(self.cfg.memory_size)
         self.rates = LearnedRates(self.cfg.lr, self.p["meta_lr"])
