@@ -196,13 +196,14 @@ def cmd_dataset_stats(a: argparse.Namespace) -> int:
 def cmd_train_base(a: argparse.Namespace) -> int:
     import json
 
-    from .agent.pipeline import base_checkpoint_path, prepare, train_base
+    from .agent.pipeline import base_checkpoint_path, prepare, split_overrides, train_base
 
+    split_overrides(_parse_sets(a.set))  # a bad --set fails before anything is built
     inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed, progress=not a.quiet,
                   need_features=a.observations == "store")
     out = Path(a.out) if a.out else base_checkpoint_path(a.workdir, a.preset, a.seed, a.blind)
     r = train_base(inp, a.preset, out, seed=a.seed, blind=a.blind, iterations=a.iterations,
-                   observations=a.observations, progress=not a.quiet, frame=a.frame)
+                   observations=a.observations, progress=not a.quiet, frame=a.frame, sets=_parse_sets(a.set))
     print(json.dumps({"checkpoint": str(out), "iterations": r["iterations"], "seconds": r["seconds"], "eval": r["eval"]}, indent=1))
     return 0
 
@@ -246,7 +247,7 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
 
 
 def _parse_sets(pairs: list[str]) -> dict:
-    """``--set key=value`` strategy parameters; values are JSON (numbers, true/false, strings)."""
+    """``--set key=value`` pairs (strategy parameters, train-base settings); values are JSON (numbers, true/false, strings)."""
     import json
 
     out = {}
@@ -441,6 +442,8 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--frame", choices=["world", "start"], help="frame of history positions and the target grid "
                    "(default: the preset's, world; see ModelConfig.frame)")
     t.add_argument("--blind", action="store_true", help="blank the instruction (the instruction-blind baseline)")
+    t.add_argument("--set", action="append", metavar="KEY=VALUE",
+                   help="override a preset field: model.hidden=256, train.lr=1e-3, weights.rl=0.5 (repeatable)")
     _add_common(t, preset=True)
     t.set_defaults(func=cmd_train_base)
 

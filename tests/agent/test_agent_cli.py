@@ -9,9 +9,12 @@ from vlncl.cli import main
 
 def test_train_evaluate_random_and_trajectory_map(tmp_path, capsys):
     wd = tmp_path / "work"
-    assert main(["train-base", "--preset", "tiny", "--workdir", str(wd), "--iterations", "4", "-q"]) == 0
+    assert main(["train-base", "--preset", "tiny", "--workdir", str(wd), "--iterations", "4", "-q",
+                 "--set", "train.lr=0.001", "--set", "dropout=0.2", "--set", "weights.rl=0.25"]) == 0
     ck = wd / "runs" / "base-tiny-seed0" / "model.pt"
-    assert ck.is_file() and (wd / "runs" / "base-tiny-seed0" / "config.json").is_file()
+    cfg = json.loads((wd / "runs" / "base-tiny-seed0" / "config.json").read_text())
+    assert (cfg["train"]["lr"], cfg["model"]["dropout"], cfg["train"]["weights"]["rl"]) == (0.001, 0.2, 0.25)
+    assert ck.is_file()
     log = (wd / "runs" / "base-tiny-seed0" / "model.jsonl").read_text().splitlines()
     assert len(log) == 4 and "eval/val_unseen/sr" in json.loads(log[-1])
     out = tmp_path / "eval.json"
@@ -38,3 +41,13 @@ def test_train_evaluate_random_and_trajectory_map(tmp_path, capsys):
     assert main(["show-scene", "--scenes", str(ASSETS / "tiny"), "--scene", scan, "--out", str(png), "--trajectory", str(out),
                  "--instr-id", "nope_0"]) == 2
     assert "no trajectory with instr_id 'nope_0'" in capsys.readouterr().err
+
+
+def test_train_base_bad_set(tmp_path, capsys):
+    wd = tmp_path / "work"
+    assert main(["train-base", "--preset", "tiny", "--workdir", str(wd), "--set", "hiden=64"]) == 2
+    err = capsys.readouterr().err
+    assert "--set hiden: is not a setting" in err and "model.{" in err and "hidden" in err
+    assert main(["train-base", "--preset", "tiny", "--workdir", str(wd), "--set", "model.vocab_size=3"]) == 2
+    assert "--set model.vocab_size: is not a setting" in capsys.readouterr().err
+    assert not wd.exists()  # nothing was built

@@ -11,6 +11,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from ..config import features_path, get_preset, scenes_for
+from ..errors import VlnclError
 
 # Per-preset sizes of the model and the training budget.
 PRESET_TRAIN = {
@@ -88,21 +89,60 @@ def resolved(inp: Inputs) -> dict:
     return {k: str(v) for k, v in asdict(inp).items()}
 
 
+def split_overrides(sets: dict) -> tuple[dict, dict, dict]:
+    """Route ``--set`` keys of train-base to the model, training and loss-weight configs.
+
+    A key is ``model.FIELD``, ``train.FIELD`` or ``weights.FIELD`` (``weights.il`` ...), or a bare
+    field name that exactly one of them has. Unknown keys, and the fields a run derives itself
+    (vocabulary size, feature size, seed, blind), are errors that list what may be set.
+    """
+    from dataclasses import fields
+
+    from .model import ModelConfig
+    from .rollout import LossWeights
+    from .trainer import TrainConfig
+
+    derived = {"vocab_size", "feat_dim", "seed", "blind", "weights"}
+    known = {g: [f.name for f in fields(c) if f.name not in derived]
+             for g, c in (("model", ModelConfig), ("train", TrainConfig), ("weights", LossWeights))}
+    out: dict[str, dict] = {g: {} for g in known}
+    for key, value in sets.items():
+        group, _, name = key.rpartition(".")
+        groups = [group] if group else [g for g, names in known.items() if name in names]
+        if len(groups) != 1 or groups[0] not in known or name not in known[groups[0]]:
+            why = f"is in {' and '.join(groups)}; prefix it" if len(groups) > 1 else "is not a setting"
+            listing = "; ".join(f"{g}.{{{', '.join(n)}}}" for g, n in known.items())
+            raise VlnclError(f"--set {key}: {why} (settable: {listing})")
+        out[groups[0]][name] = value
+    return out["model"], out["train"], out["weights"]
+
+
 def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool = False, iterations: int | None = None,
-               observations: str = "store", progress: bool = True, frame: str | None = None) -> dict:
-    """Train (or resume) the preset's base agent into checkpoint ``out``; writes ``config.json`` beside it."""
+               observations: str = "store", progress: bool = True, frame: str | None = None,
+               sets: dict | None = None) -> dict:
+    """Train (or resume) the preset's base agent into checkpoint ``out``; writes ``config.json`` beside it.
+
+    ``sets`` overrides preset fields (see :func:`split_overrides`), e.g. ``{"train.lr": 1e-3, "hidden": 256}``.
+    """
     import json
 
     from ..data.r2r import load_episodes
     from ..data.tokenizer import Tokenizer
     from .model import ModelConfig
+    from .rollout import LossWeights
     from .trainer import TrainConfig, train
 
     sizes = PRESET_TRAIN[preset]
-    tcfg = TrainConfig(**{**sizes["train"], "seed": seed, "blind": blind, **({"iterations": iterations} if iterations else {})})
-    env = build_env(inp, observations, tcfg.max_actions)
-    tok = Tokenizer.load(inp.data / "vocab.txt")
-    mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim or 1280, **{**sizes["model"], **({"frame": frame} if frame else {})})
+    m_set, t_set, w_set = split_overrides(sets or {})
+    try:
+        tcfg = TrainConfig(**{**sizes["train"], **t_set, "seed": seed, "blind": blind,
+                              **({"iterations": iterations} if iterations else {}), "weights": LossWeights(**w_set)})
+        env = build_env(inp, observations, tcfg.max_actions)
+        tok = Tokenizer.load(inp.data / "vocab.txt")
+        mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim or 1280,
+                           **{**sizes["model"], **m_set, **({"frame": frame} if frame else {})})
+    except (TypeError, ValueError) as e:
+        raise VlnclError(f"train-base settings: {e}") from None
     eps = {sp: load_episodes(inp.data / f"R2R_{sp}.json", env.graphs) for sp in ("train", "val_seen", "val_unseen")}
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
