@@ -78,3 +78,21 @@ def test_split_assignment_recorded(tiny_dir):
     assert d.n_houses >= 40 and d.split_sizes[0] >= 24 and min(d.split_sizes[1:]) >= 8
     sp = d.splits(0)
     assert not set(sp["seen"]) & set(sp["val_unseen"]) and not set(sp["seen"]) & set(sp["test_unseen"])
+
+
+def test_split_pool_extends_a_set_with_seen_houses():
+    # A set that adds training houses to an older one keeps the older one's houses and val/test split.
+    from vlncl.scenes.sets import SceneSet
+
+    old = SceneSet("o", "o-v1", 10, (6, 2, 2), rooms=(4, 6), area_scale=1.0, prefix="h")
+    new = SceneSet("n", "n-v1", 14, (10, 2, 2), rooms=(4, 6), area_scale=1.0, prefix="h", split_pool=10)
+    a, b = old.splits(3), new.splits(3)
+    assert b["val_unseen"] == a["val_unseen"] and b["test_unseen"] == a["test_unseen"]
+    assert b["seen"] == sorted(a["seen"] + ["h10", "h11", "h12", "h13"])
+    assert new.house_params(3)[:10] == old.house_params(3)
+    import pytest
+
+    with pytest.raises(ValueError, match="split_pool"):
+        from vlncl.scenes.sets import register
+
+        register(SceneSet("bad", "bad-v1", 14, (2, 6, 6), rooms=(4, 6), area_scale=1.0, prefix="x", split_pool=10))

@@ -39,6 +39,10 @@ class SceneSet:
     area_scale: float  # multiplies the target area of every room
     prefix: str  # scene ids are prefix + index
     seed: int = 0
+    # Houses 0..split_pool-1 are dealt to the splits by the seeded permutation; the rest are all "seen".
+    # A set that extends an older one with more training houses keeps the older set's houses, split
+    # and episodes this way (house i is generated from (seed, i) alone). 0: every house is dealt.
+    split_pool: int = 0
 
     def scene_ids(self) -> list[str]:
         width = max(2, len(str(self.n_houses - 1)))
@@ -55,11 +59,14 @@ class SceneSet:
     def splits(self, seed: int) -> dict[str, list[str]]:
         """The recorded assignment of every house to seen / val_unseen / test_unseen."""
         ids = self.scene_ids()
-        order = np.random.default_rng([seed, _SPLIT_STREAM]).permutation(len(ids))
+        pool = self.split_pool or len(ids)
+        order = np.random.default_rng([seed, _SPLIT_STREAM]).permutation(pool)
+        sizes = (self.split_sizes[0] - (len(ids) - pool),) + tuple(self.split_sizes[1:])
         out, k = {}, 0
-        for split, size in zip(SPLITS, self.split_sizes):
+        for split, size in zip(SPLITS, sizes):
             out[split] = sorted(ids[i] for i in order[k : k + size])
             k += size
+        out["seen"] = sorted(out["seen"] + ids[pool:])
         return out
 
 
@@ -71,6 +78,8 @@ def register(s: SceneSet) -> SceneSet:
         raise ValueError(f"scene set {s.name!r} is already registered")
     if sum(s.split_sizes) != s.n_houses:
         raise ValueError(f"scene set {s.name!r}: split sizes {s.split_sizes} do not add up to {s.n_houses}")
+    if s.split_pool and not (0 < s.n_houses - s.split_pool <= s.split_sizes[0]):
+        raise ValueError(f"scene set {s.name!r}: split_pool {s.split_pool} leaves more extra houses than seen ones")
     _REGISTRY[s.name] = s
     return s
 
