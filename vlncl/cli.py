@@ -283,7 +283,7 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
     import time
     from dataclasses import replace
 
-    from .agent.pipeline import base_checkpoint_path, base_is_complete, prepare, train_base
+    from .agent.pipeline import base_checkpoint_path, base_is_complete, check_same_inputs, prepare, train_base
     from .continual import PRESET_CONTINUAL, available, get_strategy
     from .continual.protocol import Run, run_continual
     from .report import table_all_metrics, write_report
@@ -301,6 +301,8 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=0, progress=not a.quiet)
     base = Path(a.base) if a.base else base_checkpoint_path(a.workdir, a.preset)
+    if not a.base:
+        check_same_inputs(base, inp)
     if not a.base and not base_is_complete(base, a.preset):
         print(f"no finished base checkpoint at {base}; training it first (vlncl train-base)", file=sys.stderr)
         train_base(inp, a.preset, base, progress=not a.quiet)

@@ -41,6 +41,14 @@ def test_train_evaluate_random_and_trajectory_map(tmp_path, capsys):
     assert main(["show-scene", "--scenes", str(ASSETS / "tiny"), "--scene", scan, "--out", str(png), "--trajectory", str(out),
                  "--instr-id", "nope_0"]) == 2
     assert "no trajectory with instr_id 'nope_0'" in capsys.readouterr().err
+    # A base checkpoint recorded with other inputs is refused where the default path would pick it up.
+    cfg_path = wd / "runs" / "base-tiny-seed0" / "config.json"
+    cfg["inputs"]["data"] = str(tmp_path / "other-episodes")
+    cfg_path.write_text(json.dumps(cfg))
+    for argv in (["train-base"], ["run-continual"]):
+        assert main([*argv, "--preset", "tiny", "--workdir", str(wd), "-q"]) == 2
+        err = capsys.readouterr().err
+        assert "model.pt: trained on other inputs (data: " in err and "other-episodes" in err and "--base" in err
 
 
 def test_train_base_bad_set(tmp_path, capsys):

@@ -145,6 +145,7 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
         raise VlnclError(f"train-base settings: {e}") from None
     eps = {sp: load_episodes(inp.data / f"R2R_{sp}.json", env.graphs) for sp in ("train", "val_seen", "val_unseen")}
     out = Path(out)
+    check_same_inputs(out, inp)  # resuming another run's checkpoint would mix two datasets
     out.parent.mkdir(parents=True, exist_ok=True)
     write_json(out.parent / "config.json", {"train": json.loads(json.dumps(asdict(tcfg))), "model": asdict(mcfg),
                                              "inputs": resolved(inp), "preset": preset})
@@ -155,6 +156,29 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
 def base_checkpoint_path(workdir: str | Path, preset: str, seed: int = 0, blind: bool = False) -> Path:
     """Where train-base puts a preset's base checkpoint when no --out is given."""
     return Path(workdir) / "runs" / f"base-{preset}{'-blind' if blind else ''}-seed{seed}" / "model.pt"
+
+
+def check_same_inputs(ckpt: str | Path, inp: Inputs) -> None:
+    """Refuse a checkpoint whose ``config.json`` records other scenes, features or episodes than ``inp``.
+
+    The default checkpoint path is keyed by preset and seed only, so after the preset's scene set
+    changes (default-v1 -> default-v2) an old base agent sits where the new one would go.
+    """
+    import json
+
+    cfg = Path(ckpt).parent / "config.json"
+    if not (Path(ckpt).is_file() and cfg.is_file()):
+        return
+    try:
+        old = json.loads(cfg.read_text()).get("inputs", {})
+    except json.JSONDecodeError:
+        return
+    now = resolved(inp)
+    diff = [f"{k}: {old[k]} (now {now[k]})" for k in ("scenes", "features", "data")
+            if k in old and Path(old[k]).resolve() != Path(now[k]).resolve()]
+    if diff:
+        raise VlnclError(f"{ckpt}: trained on other inputs ({'; '.join(diff)}); move it aside, "
+                         "or name a checkpoint with --base / --out")
 
 
 def base_is_complete(path: Path, preset: str) -> bool:
