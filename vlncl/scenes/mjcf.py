@@ -106,6 +106,11 @@ def compile_with_warnings(xml_path: str | Path):
     """
     import mujoco
 
+    # MuJoCo (>= 3.2) caches decoded mesh and texture files process-wide; a house rebuilt after a failed
+    # furniture attempt rewrites files under the same names within milliseconds, and a later house in the
+    # same process could be compiled against stale assets, so a scene's geometry depended on what the
+    # process had built before (found when two builds of default-v2 differed in 2 of 64 houses).
+    mujoco.mj_clearCache(mujoco.mj_getCache())
     messages: list[str] = []
     old_cb = mujoco.get_mju_user_warning()
     mujoco.set_mju_user_warning(messages.append)

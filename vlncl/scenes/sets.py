@@ -98,8 +98,12 @@ def registered_sets() -> list[str]:
 
 # tiny: 5 small houses that build in seconds, for tests (2 seen, 2 val_unseen, 1 test_unseen).
 register(SceneSet("tiny", "tiny-v1", 5, (2, 2, 1), rooms=(4, 5), area_scale=0.85, prefix="tiny"))
-# default: the CPU benchmark, 40 houses of 4-10 rooms.
-register(SceneSet("default", "default-v1", 40, (24, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house"))
+# default: the CPU benchmark, 64 houses of 4-10 rooms. v2 = v1's 40 houses (same houses, val/test split
+# and episodes) plus 24 more training houses: trained on v1's 24, the base agent reached 29.9 SR on
+# val_unseen; on v2's 48, 35.9 (same model and budget), so more training houses is what unseen houses need.
+register(SceneSet("default", "default-v2", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house", split_pool=40))
+# default-v1: the first CPU benchmark (40 houses, 24 / 8 / 8), kept to reproduce its published results.
+register(SceneSet("default-v1", "default-v1", 40, (24, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house"))
 
 
 def _build_one(args) -> str:
