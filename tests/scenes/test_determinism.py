@@ -48,3 +48,24 @@ def test_rebuild_skips_done_scenes_and_refuses_other_seed(tmp_path):
     assert {p: p.stat().st_mtime_ns for p in d.rglob("scene.json")} == before
     with pytest.raises(VlnclError, match="seed"):
         build_set("tiny", d, seed=3, progress=False)
+
+
+
+def test_a_rewritten_mesh_is_compiled_fresh(tmp_path):
+    # A house rebuilt after a failed furniture attempt rewrites its meshes under the same names within
+    # milliseconds; MuJoCo's process-wide asset cache used to hand back the old ones, so a house's
+    # viewpoints depended on what the process had built before. compile_with_warnings clears it.
+    from vlncl.scenes.mjcf import compile_with_warnings
+
+    (tmp_path / "meshes").mkdir()
+    (tmp_path / "scene.xml").write_text('<mujoco><compiler meshdir="meshes"/><asset><mesh name="m" file="m.obj"/>'
+                                        '</asset><worldbody><geom type="mesh" mesh="m"/></worldbody></mujoco>')
+    faces = "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n"
+    sizes = []
+    for s in (1.0, 2.0, 3.0):
+        verts = "".join(f"v {x} {y} {z}\n" for x in (0, s) for y in (0, s) for z in (0, s))
+        (tmp_path / "meshes" / "m.obj").write_text(verts + faces)
+        model, warns = compile_with_warnings(tmp_path / "scene.xml")
+        assert warns == []
+        sizes.append(round(float(model.mesh_vert.max() - model.mesh_vert.min()), 3))
+    assert sizes == [1.0, 2.0, 3.0]
