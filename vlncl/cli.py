@@ -298,6 +298,10 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
     cfg = PRESET_CONTINUAL[a.preset]
     if a.iterations:
         cfg = replace(cfg, iterations=a.iterations)
+    if a.eval_paths is not None:
+        if a.eval_paths < 0:
+            raise VlnclError(f"--eval-paths must be >= 0 (0 = all), got {a.eval_paths}")
+        cfg = replace(cfg, eval_paths=a.eval_paths)
     t0 = time.perf_counter()
     inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=0, progress=not a.quiet)
     base = Path(a.base) if a.base else base_checkpoint_path(a.workdir, a.preset)
@@ -472,6 +476,8 @@ def build_parser() -> argparse.ArgumentParser:
     rc.add_argument("--out", help="run folder (default: WORKDIR/runs/cl-<preset>-<split>-<method>-seed<N>)")
     rc.add_argument("--base", help="base checkpoint (default: WORKDIR/runs/base-<preset>-seed0/model.pt, trained if missing)")
     rc.add_argument("--iterations", type=int, help="iterations per domain (default: the preset's)")
+    rc.add_argument("--eval-paths", type=int, help="held-out paths scored per domain after each domain "
+                    "(default 0 = all; a cap keeps the 46-48-domain seen splits affordable on a CPU)")
     rc.add_argument("--set", action="append", metavar="KEY=VALUE", help="a strategy parameter, e.g. --set beta=0.3 (repeatable)")
     _add_input_paths(rc)
     _add_common(rc, preset=True)

@@ -125,3 +125,19 @@ def test_domains_too_small_to_split(cl_inputs, cl_base, cl_cfg, tmp_path):
     (data / "R2R_val_unseen.json").write_text("[]")
     with pytest.raises(VlnclError, match="no episodes"):
         Run("finetune", "val_unseen", inp, cl_base, cl_cfg)
+
+
+def test_eval_paths_caps_the_scored_episodes_and_keeps_old_fingerprints(cl_inputs, cl_base, cl_cfg, tmp_path):
+    full = Run("finetune", "val_unseen", cl_inputs, cl_base, cl_cfg)
+    capped = Run("finetune", "val_unseen", cl_inputs, cl_base, replace(cl_cfg, eval_paths=1))
+    assert "eval_paths" not in full.fingerprint()["config"]  # at its default: runs made before the field still match
+    assert capped.fingerprint()["config"]["eval_paths"] == 1
+    assert all(len(d.held_out) > 1 for d in full.domains)
+    assert [capped.scored(d) for d in capped.domains] == [d.held_out[:1] for d in full.domains]
+    res = run_continual(capped, tmp_path / "capped", progress=False)
+    assert res["held_out_episodes"] == [1] * len(full.domains)
+    # The base row is a real evaluation of exactly the first held-out path of each domain.
+    from vlncl.agent.trainer import evaluate
+
+    first = [evaluate(full.model, full.env, full.batcher, full.tok, d.held_out[:1])[0]["sr"] for d in full.domains]
+    assert res["sr_matrix"][0] == pytest.approx(first)

@@ -42,7 +42,15 @@ class ContinualConfig:
     adapt_ratio: float = 0.5  # share of each domain's paths in its adaptation stream (the rest are held out)
     data_seed: int = 0  # fixes the adapt / held-out split, so every seed scores the same episodes
     eval_batch: int = 16
+    # Held-out paths scored per domain after each domain (0 = all). The (T + 1) x T evaluation grows with
+    # T^2; on a CPU, the 46-48-domain seen splits of the default benchmark need a cap to be affordable.
+    # The first N of each domain's seeded held-out list, so every method and seed scores the same ones.
+    eval_paths: int = 0
 
+
+# Fields added after results.json schema 1; left out of a run's fingerprint while at their default,
+# so runs made before a field existed still resume and are still recognised as finished.
+LATER_FIELDS = ("eval_paths",)
 
 PRESET_CONTINUAL = {
     "tiny": ContinualConfig(iterations=3, batch_size=4, replay_size=4, memory_size=8),

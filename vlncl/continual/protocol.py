@@ -33,7 +33,7 @@ import torch
 
 from ..errors import VlnclError
 from ..io import atomic_write_bytes, atomic_write_json, read_json
-from .base import Context, ContinualConfig, get_strategy
+from .base import LATER_FIELDS, Context, ContinualConfig, get_strategy
 
 log = logging.getLogger(__name__)
 
@@ -145,7 +145,9 @@ class Run:
 
     def fingerprint(self) -> dict:
         """What makes two runs the same run (a resumed run must match it)."""
-        return {"method": self.method, "split": self.split, "seed": self.seed, "config": asdict(self.cfg),
+        cfg = {k: v for k, v in asdict(self.cfg).items()
+               if not (k in LATER_FIELDS and v == getattr(ContinualConfig, k))}
+        return {"method": self.method, "split": self.split, "seed": self.seed, "config": cfg,
                 "params": self.strategy.resolved_params(), "base_checkpoint_sha256": self.cache.sha,
                 "data": str(self.inp.data), "features": str(self.inp.features), "domains": [d.scan for d in self.domains]}
 
@@ -157,14 +159,19 @@ class Run:
         m, _ = evaluate(self.model, self.env, self.batcher, self.tok, episodes, batch_size=self.cfg.eval_batch)
         return m
 
+    def scored(self, d) -> list[dict]:
+        """The held-out paths of domain ``d`` that are scored (all, or the first ``eval_paths``)."""
+        return d.held_out[: self.cfg.eval_paths] if self.cfg.eval_paths > 0 else d.held_out
+
     def evaluate_row(self, base: bool = False) -> list[dict]:
         row = []
         for d in self.domains:
-            m = self.cache.get(f"domain:{d.scan}", d.held_out) if base else None
+            eps = self.scored(d)
+            m = self.cache.get(f"domain:{d.scan}", eps) if base else None
             if m is None:
-                m = self._evaluate(d.held_out)
+                m = self._evaluate(eps)
                 if base:
-                    self.cache.put(f"domain:{d.scan}", d.held_out, m)
+                    self.cache.put(f"domain:{d.scan}", eps, m)
             row.append(m)
         return row
 
@@ -309,7 +316,7 @@ def build_results(run: Run, rows, test_before: dict, test_after: dict, timing: d
         "part": PART[run.split],
         "seed": run.seed,
         "domains": [d.scan for d in run.domains],
-        "held_out_episodes": [len(d.held_out) for d in run.domains],
+        "held_out_episodes": [len(run.scored(d)) for d in run.domains],
         "adapt_episodes": [len(d.adapt) for d in run.domains],
         "skipped_domains": run.skipped,
         **{f"{k}_matrix": v for k, v in mats.items()},
