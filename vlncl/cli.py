@@ -198,12 +198,13 @@ def cmd_train_base(a: argparse.Namespace) -> int:
 
     from .agent.pipeline import base_checkpoint_path, prepare, split_overrides, train_base
 
-    split_overrides(_parse_sets(a.set))  # a bad --set fails before anything is built
+    sets = _parse_sets(a.set)
+    split_overrides(sets)  # a bad --set fails before anything is built
     inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed, progress=not a.quiet,
                   need_features=a.observations == "store")
     out = Path(a.out) if a.out else base_checkpoint_path(a.workdir, a.preset, a.seed, a.blind)
     r = train_base(inp, a.preset, out, seed=a.seed, blind=a.blind, iterations=a.iterations,
-                   observations=a.observations, progress=not a.quiet, frame=a.frame, sets=_parse_sets(a.set))
+                   observations=a.observations, progress=not a.quiet, frame=a.frame, sets=sets)
     print(json.dumps({"checkpoint": str(out), "iterations": r["iterations"], "seconds": r["seconds"], "eval": r["eval"]}, indent=1))
     return 0
 
