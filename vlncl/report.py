@@ -37,6 +37,8 @@ def find_results(paths: list[str | Path]) -> list[Path]:
             out += sorted(p.rglob("results.json"))
         else:
             raise VlnclError(f"{p}: no such run folder or results file")
+    unique = {f.resolve(): f for f in reversed(out)}  # a run named twice (folder and file) counts once
+    out = [f for f in out if unique.get(f.resolve()) is f]
     if not out:
         raise VlnclError(f"no results.json under {', '.join(map(str, paths))} (runs write it when they finish)")
     return out
@@ -53,8 +55,60 @@ def load_results(paths: list[str | Path]) -> list[dict]:
         if missing:
             raise VlnclError(f"{f}: not a run-continual results file (missing {', '.join(missing)})")
         r["_path"] = str(f)
+        r["_label"] = _label(r)
         res.append(r)
+    check_comparable(res)
     return res
+
+
+def _label(r: dict) -> str:
+    """The method's row name: its registered name, plus any parameter that differs from its defaults.
+
+    Two runs of ``dual-sr``, one with ``--set beta=0.3``, are two methods, not two seeds of one.
+    """
+    from .continual import available
+    from .continual.base import STRATEGIES
+
+    available()
+    params = (r.get("fingerprint") or {}).get("params") or (r.get("config") or {}).get("params") or {}
+    cls = STRATEGIES.get(r["method"])
+    if cls is None:
+        return r["method"]
+    changed = {k: v for k, v in params.items() if k in cls.defaults and v != cls.defaults[k]}
+    if not changed:
+        return r["method"]
+    return r["method"] + " (" + ", ".join(f"{k}={v}" for k, v in sorted(changed.items())) + ")"
+
+
+def _setting(r: dict) -> dict:
+    """What every seed of one method must share: base checkpoint, scenes' data and features, budgets."""
+    fp = r.get("fingerprint")
+    if not isinstance(fp, dict):  # older results: only the config is there
+        return {"config": {k: v for k, v in (r.get("config") or {}).items() if k != "params"}}
+    return {k: v for k, v in fp.items() if k not in ("method", "params", "seed")}
+
+
+def check_comparable(results: list[dict]) -> None:
+    """Refuse to average runs that are not seeds of one experiment.
+
+    Within a (method, split) row, every run must come from the same base checkpoint, data, features and
+    budgets, and each seed may appear once. Otherwise mean +- std would silently mix two benchmarks (or count
+    one run twice): say which files clash and why.
+    """
+    first: dict[tuple[str, str], dict] = {}
+    seeds: dict[tuple[str, str, int], str] = {}
+    for r in results:
+        key = (r["_label"], r["split"])
+        a, b = _setting(first.setdefault(key, r)), _setting(r)
+        if a != b:
+            diff = sorted(k for k in set(a) | set(b) if a.get(k) != b.get(k))
+            raise VlnclError(f"{first[key]['_path']} and {r['_path']}: both are {key[0]} on {key[1]}, but they differ in "
+                             f"{', '.join(diff)}, so they are not seeds of one experiment; report them separately")
+        sk = key + (r["seed"],)
+        if sk in seeds:
+            raise VlnclError(f"{seeds[sk]} and {r['_path']}: the same experiment ({key[0]} on {key[1]}) with the same "
+                             f"seed {r['seed']} twice; a report averages over seeds, so give each run once")
+        seeds[sk] = r["_path"]
 
 
 def _stat(values: list) -> tuple[float, float, int]:
@@ -75,15 +129,15 @@ def fmt(values: list, signed: bool = False) -> str:
 def _methods(results: list[dict]) -> list[str]:
     from .continual import available
 
-    known = available()
-    names = {r["method"] for r in results}
-    return [m for m in known if m in names] + sorted(names - set(known))
+    order = {m: i for i, m in enumerate(available())}
+    names = {r.get("_label", r["method"]): r["method"] for r in results}
+    return sorted(names, key=lambda lab: (order.get(names[lab], len(order)), names[lab], lab))
 
 
 def group(results: list[dict]) -> dict[tuple[str, str], list[dict]]:
     g: dict[tuple[str, str], list[dict]] = defaultdict(list)
     for r in results:
-        g[(r["method"], r["split"])].append(r)
+        g[(r.get("_label", r["method"]), r["split"])].append(r)
     return g
 
 
@@ -256,17 +310,21 @@ def plot_run(r: dict, out: Path) -> list[Path]:
 
 def write_report(results: list[dict], out: str | Path) -> Path:
     """Writes ``out/report.md`` and its PNGs for results from :func:`load_results`; returns the Markdown path."""
+    for r in results:
+        r.setdefault("_label", _label(r))
+    check_comparable(results)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     curves = plot_curves(results, out)
     heat = []
     seen = set()
-    for r in sorted(results, key=lambda r: (r["split"], r["method"], r["seed"])):
-        k = (r["method"], r["split"])
+    for r in sorted(results, key=lambda r: (r["split"], r.get("_label", r["method"]), r["seed"])):
+        k = (r.get("_label", r["method"]), r["split"])
         if k in seen:
             continue
         seen.add(k)
-        heat.append(plot_heatmap(r, out / f"sr_matrix_{r['split']}_{r['method']}.png"))
+        name = "".join(c if c.isalnum() or c in "-_." else "_" for c in k[0].replace(" (", "_").rstrip(")"))
+        heat.append(plot_heatmap(r, out / f"sr_matrix_{r['split']}_{name}.png"))
     n_seeds = sorted({len(v) for v in group(results).values()})
     md = [
         "# VLNCL report", "",
@@ -282,7 +340,8 @@ def write_report(results: list[dict], out: str | Path) -> Path:
         "## test_unseen before and after continual learning (the paper's Table 2)", "", table_test_unseen(results), "",
         "## Plots", "",
         *[f"![{f.stem}]({f.name})" for f in curves + heat], "",
-        "## Runs", "", *[f"- `{r['_path']}`: {r['method']}, {r['split']}, seed {r['seed']}" for r in results], "",
+        "## Runs", "", *[f"- `{r['_path']}`: {r.get('_label', r['method'])}, {r['split']}, seed {r['seed']}, base agent "
+          f"{str((r.get('fingerprint') or {}).get('base_checkpoint_sha256', '?'))[:12]}" for r in results], "",
     ]
     path = out / "report.md"
     atomic_write_text(path, "\n".join(md))

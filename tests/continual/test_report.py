@@ -27,6 +27,42 @@ def test_methods_and_seeds_then_report(cl_inputs, cl_base, tmp_path, capsys):
     # report again, elsewhere, from the command
     assert main(["report", str(root), "--out", str(tmp_path / "rep")]) == 0
     assert "UT val unseen" in capsys.readouterr().out and (tmp_path / "rep" / "report.md").is_file()
+    _check_mixing(root, tmp_path, capsys)
+
+
+def _copy(src, dst, **change):
+    r = json.loads(src.read_text())
+    for k, v in change.items():
+        r["fingerprint"][k] = v
+        if k == "method":
+            r["method"] = v
+    dst.mkdir(parents=True)
+    (dst / "results.json").write_text(json.dumps(r))
+    return dst
+
+
+def _check_mixing(root, tmp_path, capsys):
+    """A report averages seeds of one experiment only: other base agents or duplicates are refused, other params are other rows."""
+    from vlncl.continual import get_strategy
+
+    ft = root / "finetune-seed0" / "results.json"
+    other = _copy(ft, tmp_path / "v2" / "finetune-seed1", base_checkpoint_sha256="0" * 64, seed=1)
+    assert main(["report", str(root), str(other), "--out", str(tmp_path / "o1")]) == 2
+    err = capsys.readouterr().err
+    assert "differ in base_checkpoint_sha256" in err and "not seeds of one experiment" in err and "Traceback" not in err
+    dup = _copy(ft, tmp_path / "copy" / "finetune-seed0")
+    assert main(["report", str(root), str(dup), "--out", str(tmp_path / "o2")]) == 2
+    assert "with the same seed 0 twice" in capsys.readouterr().err
+    # the same run named twice (its folder and its file) is one run
+    assert main(["report", str(root), str(ft), "--out", str(tmp_path / "o3")]) == 0
+    assert "| finetune | – | – |" in capsys.readouterr().out
+    # a method run with other parameters is its own row, not another seed
+    defaults = dict(get_strategy("dual-sr").defaults)
+    a = _copy(ft, tmp_path / "p" / "a", method="dual-sr", params=defaults)
+    b = _copy(ft, tmp_path / "p" / "b", method="dual-sr", params={**defaults, "beta": 0.3})
+    assert main(["report", str(a), str(b), "--out", str(tmp_path / "o4")]) == 0
+    out = capsys.readouterr().out
+    assert "| dual-sr | – | – |" in out and "| dual-sr (beta=0.3) | – | – |" in out
 
 
 def test_report_bad_input(tmp_path, capsys):
