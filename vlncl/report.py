@@ -7,6 +7,9 @@ Tables (mean +- std over seeds where a method has several):
 * the paper's Table 4: Init, Max and Min of SR and OSR per split;
 * the paper's Table 2: test_unseen before and after continual learning.
 
+The same numbers, machine-readable: ``summary.csv`` and ``summary.json`` (one row per method, split
+and metric: mean, std, n, seeds).
+
 Plots: the paper's Figure 2 (SR on the seen / unseen part of each split as
 domains are learned, one line per method) and a heatmap of each run's SR matrix.
 """
@@ -20,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import VlnclError
-from .io import atomic_write_text, read_json
+from .io import atomic_write_json, atomic_write_text, read_json
 
 SPLIT_ORDER = ("train_seen", "val_seen", "val_unseen")
 
@@ -212,6 +215,44 @@ def table_test_unseen(results: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def summary_rows(results: list[dict]) -> list[dict]:
+    """One row per (method, split): mean, std and n over seeds of every scalar the tables show.
+
+    The machine-readable twin of the Markdown tables (``summary.csv`` / ``summary.json``).
+    """
+    g = group(results)
+    rows = []
+    for s in SPLIT_ORDER:
+        for m in _methods(results):
+            rs = g.get((m, s))
+            if not rs:
+                continue
+            values = {k: [r["metrics"][k] for r in rs] for k in ("st", "ut", "bwt", "fwt", "forgetting", "acc")}
+            for k in ("init_sr", "max_sr", "min_sr", "init_osr", "max_osr", "min_osr"):
+                values[k] = [r["metrics"]["max_min"][k] for r in rs]
+            for when in ("before", "after"):
+                for k in ("sr", "spl", "osr", "ne"):
+                    values[f"test_unseen_{when}_{k}"] = [_test(r, when, k) for r in rs]
+            for k, v in values.items():
+                mean, std, n = _stat(v)
+                rows.append({"method": m, "split": s, "metric": k, "mean": None if n == 0 else mean,
+                             "std": None if n == 0 else std, "n": n, "seeds": sorted(r["seed"] for r in rs)})
+    return rows
+
+
+def _csv(rows: list[dict]) -> str:
+    import csv
+    import io
+
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["method", "split", "metric", "mean", "std", "n", "seeds"])
+    for r in rows:
+        w.writerow([r["method"], r["split"], r["metric"], "" if r["mean"] is None else f"{r['mean']:.6g}",
+                    "" if r["std"] is None else f"{r['std']:.6g}", r["n"], " ".join(map(str, r["seeds"]))])
+    return buf.getvalue()
+
+
 # --------------------------------------------------------------------------- plots
 
 
@@ -340,9 +381,13 @@ def write_report(results: list[dict], out: str | Path) -> Path:
         "## test_unseen before and after continual learning (the paper's Table 2)", "", table_test_unseen(results), "",
         "## Plots", "",
         *[f"![{f.stem}]({f.name})" for f in curves + heat], "",
+        "Machine-readable: `summary.csv`, `summary.json` (mean, std, n per method, split and metric).", "",
         "## Runs", "", *[f"- `{r['_path']}`: {r.get('_label', r['method'])}, {r['split']}, seed {r['seed']}, base agent "
           f"{str((r.get('fingerprint') or {}).get('base_checkpoint_sha256', '?'))[:12]}" for r in results], "",
     ]
+    rows = summary_rows(results)
+    atomic_write_text(out / "summary.csv", _csv(rows))
+    atomic_write_json(out / "summary.json", {"rows": rows, "runs": [r["_path"] for r in results]})
     path = out / "report.md"
     atomic_write_text(path, "\n".join(md))
     return path

@@ -24,6 +24,15 @@ def test_methods_and_seeds_then_report(cl_inputs, cl_base, tmp_path, capsys):
     assert "±" in md  # two seeds give a std
     assert (root / "report" / "curve_val_unseen.png").stat().st_size > 1000
     assert (root / "report" / "sr_matrix_val_unseen_joint.png").is_file()
+    # the machine-readable summary holds the same means as the runs
+    import csv
+
+    rows = {(r["method"], r["metric"]): r for r in csv.DictReader((root / "report" / "summary.csv").open())}
+    st = [json.loads((root / f"finetune-seed{k}" / "results.json").read_text())["metrics"]["st"] for k in (0, 1)]
+    assert abs(float(rows[("finetune", "st")]["mean"]) - sum(st) / 2) < 1e-4 and rows[("finetune", "st")]["n"] == "2"
+    assert rows[("joint", "test_unseen_after_sr")]["seeds"] == "0 1"
+    js = json.loads((root / "report" / "summary.json").read_text())
+    assert len(js["runs"]) == 4 and len(js["rows"]) == len(rows)
     # report again, elsewhere, from the command
     assert main(["report", str(root), "--out", str(tmp_path / "rep")]) == 0
     assert "UT val unseen" in capsys.readouterr().out and (tmp_path / "rep" / "report.md").is_file()
