@@ -88,7 +88,9 @@ def _setting(r: dict) -> dict:
     fp = r.get("fingerprint")
     if not isinstance(fp, dict):  # older results: only the config is there
         return {"config": {k: v for k, v in (r.get("config") or {}).items() if k != "params"}}
-    return {k: v for k, v in fp.items() if k not in ("method", "params", "seed")}
+    out = {k: v for k, v in fp.items() if k not in ("method", "params", "seed", "domains")}
+    out["domains"] = sorted(fp.get("domains") or [])  # the order is the seed's; the set must match
+    return out
 
 
 def check_comparable(results: list[dict]) -> None:

@@ -43,8 +43,8 @@ def _copy(src, dst, **change):
     r = json.loads(src.read_text())
     for k, v in change.items():
         r["fingerprint"][k] = v
-        if k == "method":
-            r["method"] = v
+        if k in ("method", "seed"):
+            r[k] = v
     dst.mkdir(parents=True)
     (dst / "results.json").write_text(json.dumps(r))
     return dst
@@ -62,6 +62,14 @@ def _check_mixing(root, tmp_path, capsys):
     dup = _copy(ft, tmp_path / "copy" / "finetune-seed0")
     assert main(["report", str(root), str(dup), "--out", str(tmp_path / "o2")]) == 2
     assert "with the same seed 0 twice" in capsys.readouterr().err
+    # another seed learns the domains in another order: still a seed of the same experiment
+    fp = json.loads(ft.read_text())["fingerprint"]
+    s5 = _copy(ft, tmp_path / "s5" / "finetune-seed5", seed=5, domains=fp["domains"][::-1] + ["extra"])
+    assert main(["report", str(root), str(s5), "--out", str(tmp_path / "o0")]) == 2
+    assert "differ in domains" in capsys.readouterr().err  # another set of domains is another experiment
+    s5 = _copy(ft, tmp_path / "s5b" / "finetune-seed5", seed=5, domains=fp["domains"][::-1])
+    assert main(["report", str(root), str(s5), "--out", str(tmp_path / "o0")]) == 0
+    assert "| finetune | – | – |" in capsys.readouterr().out
     # the same run named twice (its folder and its file) is one run
     assert main(["report", str(root), str(ft), "--out", str(tmp_path / "o3")]) == 0
     assert "| finetune | – | – |" in capsys.readouterr().out
