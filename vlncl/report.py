@@ -58,10 +58,15 @@ def load_results(paths: list[str | Path]) -> list[dict]:
         if missing:
             raise VlnclError(f"{f}: not a run-continual results file (missing {', '.join(missing)})")
         r["_path"] = str(f)
-        r["_label"] = _label(r)
         res.append(r)
-    check_comparable(res)
     return res
+
+
+def _row(r: dict) -> str:
+    """A run's row name (its method, or method plus changed parameters), computed once per run."""
+    if "_label" not in r:
+        r["_label"] = _label(r)
+    return r["_label"]
 
 
 def _label(r: dict) -> str:
@@ -103,7 +108,7 @@ def check_comparable(results: list[dict]) -> None:
     first: dict[tuple[str, str], dict] = {}
     seeds: dict[tuple[str, str, int], str] = {}
     for r in results:
-        key = (r["_label"], r["split"])
+        key = (_row(r), r["split"])
         a, b = _setting(first.setdefault(key, r)), _setting(r)
         if a != b:
             diff = sorted(k for k in set(a) | set(b) if a.get(k) != b.get(k))
@@ -135,14 +140,14 @@ def _methods(results: list[dict]) -> list[str]:
     from .continual import available
 
     order = {m: i for i, m in enumerate(available())}
-    names = {r.get("_label", r["method"]): r["method"] for r in results}
+    names = {_row(r): r["method"] for r in results}
     return sorted(names, key=lambda lab: (order.get(names[lab], len(order)), names[lab], lab))
 
 
 def group(results: list[dict]) -> dict[tuple[str, str], list[dict]]:
     g: dict[tuple[str, str], list[dict]] = defaultdict(list)
     for r in results:
-        g[(r.get("_label", r["method"]), r["split"])].append(r)
+        g[(_row(r), r["split"])].append(r)
     return g
 
 
@@ -353,16 +358,14 @@ def plot_run(r: dict, out: Path) -> list[Path]:
 
 def write_report(results: list[dict], out: str | Path) -> Path:
     """Writes ``out/report.md`` and its PNGs for results from :func:`load_results`; returns the Markdown path."""
-    for r in results:
-        r.setdefault("_label", _label(r))
     check_comparable(results)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     curves = plot_curves(results, out)
     heat = []
     seen = set()
-    for r in sorted(results, key=lambda r: (r["split"], r.get("_label", r["method"]), r["seed"])):
-        k = (r.get("_label", r["method"]), r["split"])
+    for r in sorted(results, key=lambda r: (r["split"], _row(r), r["seed"])):
+        k = (_row(r), r["split"])
         if k in seen:
             continue
         seen.add(k)
@@ -384,7 +387,7 @@ def write_report(results: list[dict], out: str | Path) -> Path:
         "## Plots", "",
         *[f"![{f.stem}]({f.name})" for f in curves + heat], "",
         "Machine-readable: `summary.csv`, `summary.json` (mean, std, n per method, split and metric).", "",
-        "## Runs", "", *[f"- `{r['_path']}`: {r.get('_label', r['method'])}, {r['split']}, seed {r['seed']}, base agent "
+        "## Runs", "", *[f"- `{r['_path']}`: {_row(r)}, {r['split']}, seed {r['seed']}, base agent "
           f"{str((r.get('fingerprint') or {}).get('base_checkpoint_sha256', '?'))[:12]}" for r in results], "",
     ]
     rows = summary_rows(results)
