@@ -63,13 +63,6 @@ def load_results(paths: list[str | Path]) -> list[dict]:
 
 
 def _row(r: dict) -> str:
-    """A run's row name (its method, or method plus changed parameters), computed once per run."""
-    if "_label" not in r:
-        r["_label"] = _label(r)
-    return r["_label"]
-
-
-def _label(r: dict) -> str:
     """The method's row name: its registered name, plus any parameter that differs from its defaults.
 
     Two runs of ``dual-sr``, one with ``--set beta=0.3``, are two methods, not two seeds of one.
