@@ -20,7 +20,7 @@ $(STAMP): pyproject.toml constraints.txt
 	@touch $(STAMP)
 
 # The main job: Dual-SR over the val_unseen task domains of the default benchmark. It builds whatever is
-# missing first (scenes, features, episodes, the base agent): about an hour on 2 cores from a fresh clone.
+# missing first (scenes, features, episodes, the base agent): 48 min 42 s on 2 cores from a fresh clone (README).
 main: setup
 	$(BIN)/vlncl run-continual --domains val_unseen --workdir $(WORKDIR)
 
