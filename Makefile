@@ -27,8 +27,8 @@ main: setup
 # A quick look: build the default scene set and draw one of its houses.
 demo: setup
 	$(BIN)/vlncl build-scenes --set default --workdir $(WORKDIR) --workers 2
-	$(BIN)/vlncl show-scene --scenes $(WORKDIR)/scenes/default-v1-seed0 --scene house00 --out $(WORKDIR)/house00_map.png
-	MUJOCO_GL=osmesa $(BIN)/vlncl render-panorama --scenes $(WORKDIR)/scenes/default-v1-seed0 --scene house00 --out $(WORKDIR)/house00_pano.png
+	$(BIN)/vlncl show-scene --scenes $(WORKDIR)/scenes/default-v2-seed0 --scene house00 --out $(WORKDIR)/house00_map.png
+	MUJOCO_GL=osmesa $(BIN)/vlncl render-panorama --scenes $(WORKDIR)/scenes/default-v2-seed0 --scene house00 --out $(WORKDIR)/house00_pano.png
 
 # The whole suite under OSMesa, then the rendering tests again under EGL.
 test: setup test-osmesa test-egl

@@ -17,8 +17,19 @@ def run(args, capsys):
     return rc, cap.out, cap.err
 
 
+def _commands() -> list[str]:
+    import argparse
+
+    from vlncl.cli import build_parser
+
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    return sorted(sub.choices)
+
+
 def test_help_for_every_command(capsys):
-    for cmd in ["build-scenes", "show-scene", "check-scenes", "render-panorama", "render-features", "merge-features"]:
+    cmds = _commands()
+    assert {"render-features", "train-base", "run-continual", "report"} <= set(cmds)
+    for cmd in cmds:
         with pytest.raises(SystemExit) as e:
             main([cmd, "--help"])
         assert e.value.code == 0
@@ -138,3 +149,21 @@ def test_no_gl_backend_message(monkeypatch):
     monkeypatch.setattr(render, "_try_backend", lambda name: False)
     with pytest.raises(DependencyNotInstalled, match="apt-get install libosmesa6"):
         render.select_backend()
+
+
+def test_make_demo_reads_the_folder_build_scenes_writes():
+    """`make demo` builds the default set, then draws from its folder: the two must agree.
+
+    The folder name carries the set's version, so a version bump (default-v1 -> default-v2)
+    used to leave the Makefile pointing at a folder a fresh clone never builds.
+    """
+    import re
+    from pathlib import Path
+
+    from vlncl.cli import default_scene_dir
+
+    make = (Path(__file__).resolve().parents[1] / "Makefile").read_text()
+    demo = make.split("\ndemo:", 1)[1].split("\n\n", 1)[0]
+    assert "build-scenes --set default " in demo
+    read = set(re.findall(r"--scenes \$\(WORKDIR\)/scenes/(\S+)", demo))
+    assert read == {default_scene_dir("W", "default", None).name}
