@@ -24,11 +24,13 @@ $(STAMP): pyproject.toml constraints.txt
 main: setup
 	$(BIN)/vlncl run-continual --domains val_unseen --workdir $(WORKDIR)
 
-# A quick look: build the default scene set and draw one of its houses.
+# A quick look: build the default scene set and draw one of its houses. DEMO_SCENES is where
+# build-scenes --set default writes (WORKDIR/scenes/<version>-seed0); tests/test_cli.py checks they agree.
+DEMO_SCENES := $(WORKDIR)/scenes/default-v2-seed0
 demo: setup
 	$(BIN)/vlncl build-scenes --set default --workdir $(WORKDIR) --workers 2
-	$(BIN)/vlncl show-scene --scenes $(WORKDIR)/scenes/default-v2-seed0 --scene house00 --out $(WORKDIR)/house00_map.png
-	MUJOCO_GL=osmesa $(BIN)/vlncl render-panorama --scenes $(WORKDIR)/scenes/default-v2-seed0 --scene house00 --out $(WORKDIR)/house00_pano.png
+	$(BIN)/vlncl show-scene --scenes $(DEMO_SCENES) --scene house00 --out $(WORKDIR)/house00_map.png
+	MUJOCO_GL=osmesa $(BIN)/vlncl render-panorama --scenes $(DEMO_SCENES) --scene house00 --out $(WORKDIR)/house00_pano.png
 
 # The whole suite under OSMesa, then the rendering tests again under EGL.
 test: setup test-osmesa test-egl

@@ -165,5 +165,6 @@ def test_make_demo_reads_the_folder_build_scenes_writes():
     make = (Path(__file__).resolve().parents[1] / "Makefile").read_text()
     demo = make.split("\ndemo:", 1)[1].split("\n\n", 1)[0]
     assert "build-scenes --set default " in demo
-    read = set(re.findall(r"--scenes \$\(WORKDIR\)/scenes/(\S+)", demo))
+    folders = dict(re.findall(r"^(\w+) := \$\(WORKDIR\)/scenes/(\S+)$", make, re.M))
+    read = {folders.get(v, v) for v in re.findall(r"--scenes \$\((\w+)\)", demo)}
     assert read == {default_scene_dir("W", "default", None).name}
