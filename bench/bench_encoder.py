@@ -37,11 +37,12 @@ def main() -> None:
     a = ap.parse_args()
     import torch
 
-    from vlncl.features.encoders import Encoder, preprocess
+    from vlncl.features.encoders import Encoder, get_encoder_spec, preprocess
 
     rng = np.random.default_rng(0)
     imgs = rng.integers(0, 255, (a.batch, a.resolution, a.resolution, 3), dtype=np.uint8)
-    x = preprocess(imgs)
+    spec = get_encoder_spec("efficientnet-lite0")
+    x = preprocess(imgs, spec.mean, spec.std)
     out = {"resolution": a.resolution, "batch": a.batch, "threads": torch.get_num_threads()}
     et = Encoder(backend="torch", batch_size=a.batch)
     eo = Encoder(backend="onnxruntime", batch_size=a.batch)

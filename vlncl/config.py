@@ -58,5 +58,13 @@ def scenes_for(preset: Preset, workdir: str | Path, progress: bool = True) -> Pa
 
 
 def features_path(workdir: str | Path, scene_set: str, encoder: str, resolution: int, vfov: float) -> Path:
-    """Default feature-store path, keyed by everything that changes the features."""
-    return Path(workdir) / "features" / f"{scene_set}-{encoder}-r{resolution}-fov{vfov:g}.h5"
+    """Default feature-store path, keyed by everything that changes the features.
+
+    The encoder's and the renderer's versions are part of the name, so features made by an
+    earlier network or renderer are never picked up as this one's (they are kept, not overwritten).
+    """
+    from .features.encoders import get_encoder_spec
+    from .sim.render import RENDERER_VERSION
+
+    ev = get_encoder_spec(encoder).version
+    return Path(workdir) / "features" / f"{scene_set}-{encoder}-v{ev}-rv{RENDERER_VERSION}-r{resolution}-fov{vfov:g}.h5"

@@ -38,7 +38,8 @@ def test_shape_dtype_determinism(encoder):
     assert a.shape == (12, 1280) and a.dtype == np.float32
     assert np.array_equal(a, b)
     assert np.abs(a[0] - a[1]).mean() > 1e-3  # different images, different features
-    assert (a >= -1.0).all()  # swish outputs, then averaged: bounded below by -0.28 per unit
+    # ReLU6 outputs, then averaged: in [0, 6]. Swish (the wrongly wired network) goes negative.
+    assert (a >= 0.0).all() and (a <= 6.0).all()
 
 
 def test_onnxruntime_agrees_with_torch(encoder):
@@ -57,10 +58,31 @@ def test_bad_input_and_backend():
 
 
 def test_in_graph_normalisation_matches_reference(encoder):
-    """The model normalises uint8 input itself; it must equal ImageNet normalisation done in numpy."""
+    """The model normalises uint8 input itself; it must equal the Lite scaling (x - 127) / 128 done in numpy."""
     import torch
 
     imgs = _images(4, 64, seed=3)
+    x = (imgs.astype(np.float32) - 127.0) / 128.0
+    assert np.allclose(preprocess(imgs, encoder.spec.mean, encoder.spec.std), x.transpose(0, 3, 1, 2), atol=1e-6)
     with torch.inference_mode():
-        ref = encoder.core(torch.from_numpy(preprocess(imgs))).numpy()
+        ref = encoder.core(torch.from_numpy(np.ascontiguousarray(x.transpose(0, 3, 1, 2)))).numpy()
     assert np.abs(encoder.encode(imgs) - ref).max() < 1e-3 * max(1.0, np.abs(ref).max())
+
+
+def test_lite0_is_the_pretrained_network():
+    """ReLU6 everywhere (no Swish), the head loaded, and a version that sets it apart from the Swish-wired v1."""
+    import torch
+
+    e = Encoder("efficientnet-lite0", backend="torch")
+    acts = {type(m).__name__ for m in e.core.modules() if "swish" in type(m).__name__.lower() or isinstance(m, torch.nn.ReLU6)}
+    assert acts == {"ReLU6"}, acts
+    w, b = e.head
+    assert w.shape == (1000, 1280) and b.shape == (1000,)
+    assert e.describe()["encoder_version"] == 2 and "-v2-" in e.onnx_path().name
+
+
+def test_imagenet_class_names():
+    from vlncl.features.encoders import imagenet_classes
+
+    names = imagenet_classes()
+    assert len(names) == 1000 and names[258] == "Samoyed" and names[894] == "wardrobe" and names[861] == "toilet_seat"

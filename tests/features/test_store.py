@@ -34,7 +34,8 @@ def test_store_is_complete_and_round_trips(full_store, tiny_dir):
         assert np.abs(f[0] - f[18]).mean() > 1e-2  # views of one panorama differ
     s = read_settings(full_store)
     assert s["complete"] and s["encoder"] == "efficientnet-lite0" and s["resolution"] == RES
-    assert s["vfov"] == 60.0 and s["scene_set"] == version == "tiny-v1" and s["renderer"].startswith("mujoco-")
+    assert s["vfov"] == 60.0 and s["scene_set"] == version and s["renderer"].startswith("mujoco-")
+    assert s["encoder_version"] == 2 and s["renderer_version"] == 2
     assert not (full_store.parent / f".{full_store.name}.parts").exists()
 
 
@@ -77,8 +78,34 @@ def test_killed_run_resumes(full_store, tiny_dir, tmp_path):
 def test_refuses_other_settings(full_store, tiny_dir, encoder):
     with pytest.raises(VlnclError, match="other settings.*resolution"):
         render_features(tiny_dir, full_store, encoder, resolution=RES * 2, workers=0, progress=False)
-    with pytest.raises(VlnclError, match="refusing to mix.*vfov"):
+    with pytest.raises(VlnclError, match="refusing to use it.*vfov"):
         StoreObservations(full_store, expect={"vfov": 90.0})
+
+
+@pytest.mark.parametrize("attr, why", [("encoder_version", "before the encoder fix.*ReLU6"),
+                                       ("renderer_version", "before the renderer fix.*group 3")])
+def test_store_from_before_a_fix_is_refused(full_store, tmp_path, attr, why):
+    """Same weights hash, same settings otherwise: a store without the current versions is still refused."""
+    import shutil
+
+    import h5py
+
+    old = tmp_path / "old.h5"
+    shutil.copy(full_store, old)
+    with h5py.File(old, "a") as f:
+        del f.attrs[attr]
+    with pytest.raises(VlnclError, match=f"{attr}: store has None.*{why}"):
+        StoreObservations(old, expect={"resolution": RES})
+    with h5py.File(old, "a") as f:
+        f.attrs[attr] = 1
+    with pytest.raises(VlnclError, match=f"{attr}: store has 1, asked for 2"):
+        StoreObservations(old, expect={})
+    with h5py.File(old, "a") as f:  # a feature file of one's own (no vlncl renderer) is taken as it is
+        f.attrs["renderer"] = "matterport-skybox"
+        for k in ("encoder", "encoder_version", "renderer_version"):
+            if k in f.attrs:
+                del f.attrs[k]
+    StoreObservations(old, expect={}).close()
 
 
 def test_shards_merge_to_the_full_store(full_store, tiny_dir, encoder, tmp_path):

@@ -88,7 +88,7 @@ def render_features(
     Returns:
         A summary: viewpoints rendered now, total, seconds, views/s, and whether the store is complete.
     """
-    from ..sim.render import select_backend
+    from ..sim.render import RENDERER_VERSION, select_backend
 
     scenes_dir, out = Path(scenes_dir), Path(out)
     jobs, scene_set = list_jobs(scenes_dir)
@@ -100,6 +100,7 @@ def render_features(
         "resolution": int(resolution),
         "vfov": float(vfov),
         "renderer": f"mujoco-{renderer}",
+        "renderer_version": RENDERER_VERSION,
         "scene_set": scene_set,
         "dtype": dtype,
         "layout": "HAMT/DUET: dataset {scan}_{viewpoint} of shape (36, D); views 0-11 down, 12-23 level, 24-35 up",

@@ -25,7 +25,17 @@ from ..errors import VlnclError
 from ..io import atomic_write_text
 
 # Attributes that must match for two sets of features to be mixed or reused.
-SETTINGS_KEYS = ("encoder", "encoder_dim", "encoder_weights", "resolution", "vfov", "renderer", "scene_set", "dtype")
+SETTINGS_KEYS = ("encoder", "encoder_dim", "encoder_weights", "encoder_version", "resolution", "vfov", "renderer",
+                 "renderer_version", "scene_set", "dtype")
+
+# Why a store without a version attribute (made before versions were recorded) is out of date.
+_VERSION_HISTORY = {
+    "encoder_version": "made before the encoder fix: version 1 of efficientnet-lite0 ran Swish instead of the "
+                       "pretrained ReLU6 and ImageNet mean/std instead of (x - 127) / 128, so its features are not "
+                       "the pretrained network's",
+    "renderer_version": "made before the renderer fix: version 1 drew geom groups 0-2 only, so rugs (group 3) "
+                        "were never rendered",
+}
 
 
 def _h5py():
@@ -43,7 +53,30 @@ def key(scan: str, viewpoint: str) -> str:
 
 
 def _diff(a: dict, b: dict) -> list[str]:
-    return [f"{k}: store has {a.get(k)!r}, asked for {b.get(k)!r}" for k in SETTINGS_KEYS if k in b and str(a.get(k)) != str(b.get(k))]
+    out = []
+    for k in SETTINGS_KEYS:
+        if k in b and str(a.get(k)) != str(b.get(k)):
+            why = f" ({_VERSION_HISTORY[k]})" if k in _VERSION_HISTORY and a.get(k) is None else ""
+            out.append(f"{k}: store has {a.get(k)!r}, asked for {b.get(k)!r}{why}")
+    return out
+
+
+def current_versions(settings: dict) -> dict:
+    """The encoder and renderer versions a store with these settings must carry to be used now.
+
+    Only stores that vlncl's renderer made (``renderer`` ``mujoco-*``) are held to them: a feature
+    file of your own (HAMT/DUET layout, no such attributes) is taken as it is.
+    """
+    if not str(settings.get("renderer", "")).startswith("mujoco-"):
+        return {}
+    from ..sim.render import RENDERER_VERSION
+    from .encoders import _ENCODERS
+
+    want = {"renderer_version": RENDERER_VERSION}
+    spec = _ENCODERS.get(str(settings.get("encoder")))
+    if spec is not None:
+        want["encoder_version"] = spec.version
+    return want
 
 
 def read_settings(path: str | Path) -> dict:
@@ -70,10 +103,12 @@ class FeatureStore:
         except OSError as e:
             raise VlnclError(f"{self.path}: not a readable HDF5 feature store ({e})") from None
         self.settings = read_settings(self.path)
-        if expect:
+        if expect is not None:
+            expect = {**current_versions(self.settings), **expect}
             diff = _diff(self.settings, expect)
             if diff:
-                raise VlnclError(f"{self.path}: made with other settings; refusing to mix ({'; '.join(diff)})")
+                raise VlnclError(f"{self.path}: made with other settings; refusing to use it ({'; '.join(diff)}). "
+                                 "Render the features again with 'vlncl render-features'")
         self.dim = int(self.settings.get("encoder_dim", 0)) or None
 
     def __contains__(self, k: str) -> bool:

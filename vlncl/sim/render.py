@@ -25,6 +25,9 @@ from ..errors import DependencyNotInstalled, VlnclError
 log = logging.getLogger(__name__)
 
 N_HEADINGS, N_ELEVATIONS, N_VIEWS = 12, 3, 36
+# What this renderer draws, recorded in every feature store. 1: MjvOption's default geom groups 0-2
+# (rugs, group 3, never drawn). 2: every geom group the model uses.
+RENDERER_VERSION = 2
 ANGLE_STEP = np.pi / 6
 
 _GL_HELP = {
@@ -92,6 +95,15 @@ def select_backend() -> str:
 HEADLIGHT_DIR = np.array([0.3, 0.5, -0.81]) / np.linalg.norm([0.3, 0.5, -0.81])
 
 
+def visual_options():
+    """``MjvOption`` with every geom group drawn (the default draws groups 0-2 only, and rugs are group 3)."""
+    import mujoco
+
+    opt = mujoco.MjvOption()
+    opt.geomgroup[:] = 1
+    return opt
+
+
 class PanoramaRenderer:
     """Renders the 36 discretized views (RGB uint8 and depth float32 metres) of points in one scene.
 
@@ -137,9 +149,15 @@ class PanoramaRenderer:
         self._scn = mujoco.MjvScene(self.model, maxgeom=max(1000, 2 * self.model.ngeom))
         cam = mujoco.MjvCamera()
         mujoco.mjv_defaultFreeCamera(self.model, cam)
-        mujoco.mjv_updateScene(self.model, self.data, mujoco.MjvOption(), None, cam, mujoco.mjtCatBit.mjCAT_ALL, self._scn)
+        mujoco.mjv_updateScene(self.model, self.data, visual_options(), None, cam, mujoco.mjtCatBit.mjCAT_ALL, self._scn)
         if self._scn.nlight and self.model.vis.headlight.active:
             self._scn.lights[0].dir[:] = HEADLIGHT_DIR
+        # Segmentation colours: scene geom i is drawn with segid i + 1 (0 = nothing); map it to the model geom id.
+        self._seg_to_geom = np.full(self._scn.ngeom + 2, -1, np.int32)
+        for i in range(self._scn.ngeom):
+            g = self._scn.geoms[i]
+            if g.segid >= 0 and g.objtype == mujoco.mjtObj.mjOBJ_GEOM:
+                self._seg_to_geom[g.segid + 1] = g.objid
         self._rgb_buf = np.empty((resolution, resolution, 3), np.uint8)
         self._depth_buf = np.empty((resolution, resolution), np.float32)
         extent = self.model.stat.extent
@@ -172,6 +190,36 @@ class PanoramaRenderer:
             return np.flipud(self._rgb_buf).copy(), self._to_metres(np.flipud(self._depth_buf))
         mj.mjr_readPixels(self._rgb_buf, None, self._rect, self._con)
         return np.flipud(self._rgb_buf).copy(), None
+
+    def render_segmentation(self, position, heading: float, elevation: float) -> np.ndarray:
+        """(H, W) int32 model geom id seen at each pixel of one view (-1: nothing drawn there).
+
+        The same scene and options as :meth:`render_view`, drawn in MuJoCo's segmentation mode, so
+        it shows exactly which geoms the colour renders contain.
+        """
+        mj = self._mj
+        if self._con is None:
+            raise RuntimeError("render_segmentation called after close()")
+        flags = self._scn.flags
+        seg, idc = mj.mjtRndFlag.mjRND_SEGMENT, mj.mjtRndFlag.mjRND_IDCOLOR
+        old = flags[seg], flags[idc]
+        flags[seg] = flags[idc] = 1
+        try:
+            fwd, up = camera_axes(heading, elevation)
+            for c in self._scn.camera:
+                c.pos[:] = position
+                c.forward[:] = fwd
+                c.up[:] = up
+            self._gl.make_current()
+            mj.mjr_render(self._rect, self._scn, self._con)
+            buf = np.empty((self.resolution, self.resolution, 3), np.uint8)
+            mj.mjr_readPixels(buf, None, self._rect, self._con)
+        finally:
+            flags[seg], flags[idc] = old
+        ids = buf.astype(np.int64)
+        segid = np.flipud(ids[..., 0] + (ids[..., 1] << 8) + (ids[..., 2] << 16))
+        segid[segid >= len(self._seg_to_geom)] = 0
+        return self._seg_to_geom[segid]
 
     def render_panorama(self, position):
         """All 36 views: (36, H, W, 3) uint8 RGB, and (36, H, W) float32 depth or None."""
