@@ -363,7 +363,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser("build-scenes", help="build a procedural scene set, or a scene from your own mesh",
                        description="Build a versioned procedural scene set (--set) or turn a mesh into a scene (--from-mesh).")
-    b.add_argument("--set", help="scene set name: tiny, default (default-v2) or default-v1 (default: default)")
+    b.add_argument("--set", help="scene set name: tiny (tiny-v2), default (default-v3), or an earlier version kept buildable: "
+                   "tiny-v1, default-v2, default-v1 (default: default)")
     b.add_argument("--out", help="output folder (default: WORKDIR/scenes/<version>-seed<N>)")
     b.add_argument("--seed", type=int, help="set seed (default: the set's own, 0)")
     b.add_argument("--workers", type=int, default=0, help="parallel build processes (default: 1)")

@@ -2,15 +2,21 @@
 
 If ``test_committed_tiny_matches_generator`` fails after a change to the
 generator, the change alters the tiny set: bump its version in
-``vlncl/scenes/sets.py`` (``tiny-v1`` -> ``tiny-v2``) and regenerate it with
+``vlncl/scenes/sets.py`` (``tiny-v2`` -> ``tiny-v3``) and regenerate it with
 ``vlncl build-scenes --set tiny --out assets/scenes/tiny``.
+
+Older versions stay buildable: ``tiny-v1`` is rebuilt and checked file by file against the
+SHA-256 sums of the set as it was committed (``tests/golden/tiny-v1.sha256``).
 """
 
 from __future__ import annotations
 
+import hashlib
 from pathlib import Path
 
 from vlncl.scenes import build_set
+
+GOLDEN = Path(__file__).resolve().parents[1] / "golden"
 
 
 def _tree(d: Path) -> dict[str, bytes]:
@@ -69,3 +75,13 @@ def test_a_rewritten_mesh_is_compiled_fresh(tmp_path):
         assert warns == []
         sizes.append(round(float(model.mesh_vert.max() - model.mesh_vert.min()), 3))
     assert sizes == [1.0, 2.0, 3.0]
+
+
+def test_tiny_v1_still_builds_byte_identical(tmp_path):
+    """Generator 1 is kept: tiny-v1 rebuilds to the bytes it had when it was the committed tiny set."""
+    d = build_set("tiny-v1", tmp_path / "v1", progress=False)
+    want = dict(reversed(line.split("  ", 1)) for line in (GOLDEN / "tiny-v1.sha256").read_text().splitlines())
+    got = {str(p.relative_to(d)): hashlib.sha256(p.read_bytes()).hexdigest()
+           for p in sorted(d.rglob("*")) if p.is_file() and p.name != "scene_set.json"}
+    assert got.keys() == want.keys()
+    assert [k for k in got if got[k] != want[k]] == []

@@ -50,6 +50,9 @@ class HouseParams:
     seed: int
     n_rooms: int
     area_scale: float = 1.0
+    # 1: tiny-v1, default-v1/v2, kept byte-identical. 2: floors closed under the walls, complete rooms
+    # (required pieces never dropped; a new floor plan where one does not fit), hallway furniture, wall decor.
+    generator: int = 1
 
 
 def viewpoint_id(scene_id: str, index: int) -> str:
@@ -71,7 +74,8 @@ def _room_candidates(house: House, room, placed: list[F.Placed]) -> np.ndarray:
     if len(ys) == 0:
         ys = np.array([(y0 + y1) / 2])
     grid = np.array([(x, y) for y in ys for x in xs])
-    blocks = [p.footprint().buffer(FURNITURE_CLEARANCE) for p in placed if p.room == room.id and not p.piece.walkable]
+    blocks = [p.footprint().buffer(FURNITURE_CLEARANCE) for p in placed
+              if p.room == room.id and not p.piece.walkable and not p.piece.mounted]
     keep = [not any(b.contains(Point(x, y)) for b in blocks) for x, y in grid]
     return np.round(grid[np.array(keep, bool)], 3) if any(keep) else np.zeros((0, 2))
 
@@ -84,26 +88,27 @@ def _room_of(house: House, x: float, y: float) -> str | None:
     return None
 
 
-def _write_geometry(out: Path, scene_id: str, house: House, floors, walls, placed) -> None:
+def _write_geometry(out: Path, scene_id: str, house: House, floors, walls, placed, generator: int = 1) -> None:
     """Write meshes/, textures/ and scene.xml for the house and its furniture."""
     (out / "meshes").mkdir(parents=True, exist_ok=True)
     (out / "textures").mkdir(parents=True, exist_ok=True)
     materials: list[MjMaterial] = []
     geoms: list[MjGeom] = []
 
-    def add(name: str, mesh: MeshData, finish: Finish | None, rgba, group: int) -> None:
+    def add(name: str, mesh: MeshData, finish: Finish | None, rgba, group: int, emission: float = 0.0,
+            specular: float | None = None) -> None:
         atomic_write_text(out / "meshes" / f"{name}.obj", mesh.to_obj())
         tex = None
         if finish is not None and finish.texture is not None:
             tex = f"{name}.png"
             atomic_write_bytes(out / "textures" / tex, encode_png(finish.texture))
-        spec, shin = (finish.specular, finish.shininess) if finish else (0.1, 0.2)
-        materials.append(MjMaterial(f"mat_{name}", tuple(rgba), tex, spec, shin))
+        spec, shin = (finish.specular, finish.shininess) if finish else (0.1, 0.2) if specular is None else (specular, 0.6)
+        materials.append(MjMaterial(f"mat_{name}", tuple(rgba), tex, spec, shin, emission))
         geoms.append(MjGeom(name, f"{name}.obj", f"mat_{name}", group))
 
     for room in house.rooms:
         ff, wf = floors[room.id], walls[room.id]
-        add(f"floor_{room.id}", floor_mesh(house, room, ff.tile), ff, ff.rgba, GROUP_FLOOR)
+        add(f"floor_{room.id}", floor_mesh(house, room, ff.tile, skirt=generator >= 2), ff, ff.rgba, GROUP_FLOOR)
         wall_tile = wf.tile if wf.texture is not None else None
         add(f"wall_{room.id}", room_wall_mesh(house, room, wall_tile), wf if wf.texture is not None else None, wf.rgba, GROUP_STRUCTURE)
     ceil = MeshData()
@@ -116,14 +121,15 @@ def _write_geometry(out: Path, scene_id: str, house: House, floors, walls, place
         for d in house.doors:
             thr.extend(threshold_mesh(house, d))
             if d.kind == "door":
-                frames.extend(door_frame_mesh(house, d))
+                frames.extend(door_frame_mesh(house, d, lip=0.005 if generator >= 2 else 0.0))
         add("thresholds", thr, None, (0.55, 0.42, 0.30, 1.0), GROUP_FLOOR)
         if len(frames):
             add("door_frames", frames, None, (0.96, 0.95, 0.92, 1.0), GROUP_STRUCTURE)
     for k, p in enumerate(placed):
         group = GROUP_WALKABLE if p.piece.walkable else GROUP_FURNITURE
         for key, mesh in p.world_meshes().items():
-            add(f"o{k}_{p.piece.category}_{key}", mesh, None, p.piece.colors[key], group)
+            add(f"o{k}_{p.piece.category}_{key}", mesh, None, p.piece.colors[key], group, p.piece.emission.get(key, 0.0),
+                p.piece.specular.get(key))
 
     x0, y0, x1, y1 = house.footprint
     center = ((x0 + x1) / 2, (y0 + y1) / 2, house.wall_height / 2)
@@ -138,38 +144,33 @@ def _clear_geometry(out: Path) -> None:
             f.unlink()
 
 
-def build_house(params: HouseParams, out: Path, meta: dict | None = None, max_attempts: int = 8) -> dict:
+def build_house(params: HouseParams, out: Path, meta: dict | None = None, max_attempts: int = 8,
+                max_plans: int = 12) -> dict:
     """Build one procedural house into the (empty or staging) folder ``out``.
 
     Furniture that cuts a room off from the viewpoint graph is redrawn, with
-    fewer optional pieces each attempt.
+    fewer optional pieces each attempt. Generator 2 thins out optional pieces only; when a required
+    piece does not fit, or no furniture attempt gives a connected graph, the house gets the next
+    floor plan of its seed (plan 0 is the one generator 1 uses).
 
     Returns:
         The scene.json dictionary that was written.
     """
-    house = generate_house(params.n_rooms, _rng(params.seed, _PLAN), params.area_scale)
-    frng = _rng(params.seed, _FINISH)
-    floors = {r.id: floor_finish(r.type, frng, f"floor_{r.id}") for r in house.rooms}
-    walls = {r.id: wall_finish(r.type, frng, f"wall_{r.id}") for r in house.rooms}
-
-    for attempt in range(max_attempts):
-        placed: list[F.Placed] = []
-        frn = _rng(params.seed, _FURNISH, attempt)
-        for room in house.rooms:
-            placed += F.furnish_room(house, room, frn)
-        if attempt:
-            # Thin out the optional pieces a little more on every retry.
-            placed = [p for p in placed if frn.random() > 0.15 * attempt]
-        _clear_geometry(out)
-        _write_geometry(out, params.scene_id, house, floors, walls, placed)
-        model, warns = compile_with_warnings(out / "scene.xml")
-        if warns:
-            raise RuntimeError(f"{params.scene_id}: MuJoCo compile warnings: {warns}")
-        result = _viewpoints(house, placed, model, _rng(params.seed, _VIEWPOINTS, attempt))
+    plans = max_plans if params.generator >= 2 else 1
+    for plan in range(plans):
+        house = generate_house(params.n_rooms, _rng(params.seed, _PLAN, plan), params.area_scale)
+        frng = _rng(params.seed, _FINISH, plan)
+        floors = {r.id: floor_finish(r.type, frng, f"floor_{r.id}") for r in house.rooms}
+        walls = {r.id: wall_finish(r.type, frng, f"wall_{r.id}", params.generator) for r in house.rooms}
+        result = _furnish_and_connect(params, out, house, floors, walls, max_attempts, plan)
         if result is not None:
             break
     else:
-        raise RuntimeError(f"{params.scene_id}: no connected viewpoint graph after {max_attempts} furniture attempts")
+        raise RuntimeError(f"{params.scene_id}: no floor plan of {plans} gave complete rooms and a connected "
+                           f"viewpoint graph within {max_attempts} furniture attempts")
+    result, placed = result
+    if params.generator >= 2:
+        meta = {**(meta or {}), "plan": plan}
 
     vg, rooms_of, doors_of = result
     n = len(vg.points)
@@ -179,6 +180,33 @@ def build_house(params: HouseParams, out: Path, meta: dict | None = None, max_at
     scene = _semantics(params, house, floors, walls, placed, ids, cams, rooms_of, doors_of, meta or {})
     atomic_write_json(out / "scene.json", scene)
     return scene
+
+
+def _furnish_and_connect(params: HouseParams, out: Path, house: House, floors, walls, max_attempts: int, plan: int):
+    """Furnish the house and sample its graph: ((graph, rooms, doors), placed), or None if no attempt works."""
+    gen = params.generator
+    for attempt in range(max_attempts):
+        placed: list[F.Placed] = []
+        # Generator 1 draws from (seed, stream, attempt); plan 0 of generator 2 keeps those streams.
+        frn = _rng(params.seed, _FURNISH, attempt) if plan == 0 else np.random.default_rng([params.seed, _FURNISH, attempt, plan])
+        try:
+            for room in house.rooms:
+                placed += F.furnish_room(house, room, frn, generator=gen)
+        except F.NoFit:
+            return None  # this plan cannot hold a required piece: the caller takes the next plan
+        if attempt:
+            # Thin out the optional pieces a little more on every retry (generator 1: any piece).
+            placed = [p for p in placed if (gen >= 2 and p.required) or frn.random() > 0.15 * attempt]
+        _clear_geometry(out)
+        _write_geometry(out, params.scene_id, house, floors, walls, placed, gen)
+        model, warns = compile_with_warnings(out / "scene.xml")
+        if warns:
+            raise RuntimeError(f"{params.scene_id}: MuJoCo compile warnings: {warns}")
+        vrng = _rng(params.seed, _VIEWPOINTS, attempt) if plan == 0 else np.random.default_rng([params.seed, _VIEWPOINTS, attempt, plan])
+        result = _viewpoints(house, placed, model, vrng)
+        if result is not None:
+            return result, placed
+    return None
 
 
 def _viewpoints(house: House, placed, model, rng):
@@ -260,6 +288,7 @@ def _semantics(params, house, floors, walls, placed, ids, cams, rooms_of, doors_
                 "bbox": {"min": _r(lo), "max": _r(hi)},
                 "yaw": p.yaw_deg,
                 "walkable": p.piece.walkable,
+                **({"mounted": True} if p.piece.mounted else {}),
             }
         )
     viewpoints = []
@@ -275,6 +304,7 @@ def _semantics(params, house, floors, walls, placed, ids, cams, rooms_of, doors_
     ]
     return {
         **meta,
+        **({"generator": params.generator} if params.generator >= 2 else {}),
         "scene_id": params.scene_id,
         "seed": params.seed,
         "camera_height": CAMERA_HEIGHT,

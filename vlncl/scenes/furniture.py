@@ -40,7 +40,11 @@ class Piece:
     size: tuple[float, float, float]  # (width along x, depth along y, height)
     parts: dict[str, list[trimesh.Trimesh]] = field(default_factory=dict)
     colors: dict[str, tuple[float, float, float, float]] = field(default_factory=dict)
+    emission: dict[str, float] = field(default_factory=dict)  # parts lit from within (a lampshade, a screen)
+    specular: dict[str, float] = field(default_factory=dict)  # glossy parts (enamel, steel, glass), else 0.1
     walkable: bool = False  # rugs: viewpoints may stand on them
+    mounted: bool = False  # wall decor: hangs on a wall above the floor, keeps no floor space
+    z0: float = 0.0  # bottom of the piece (mounted pieces hang above the floor)
 
     def add(self, key: str, mesh: trimesh.Trimesh, rgb, alpha: float = 1.0) -> None:
         self.parts.setdefault(key, []).append(mesh)
@@ -346,12 +350,56 @@ def shelf(rng):
     return p
 
 
+# Generator 2: pieces that give hallways something, and wall decor.
+
+
+def console_table(rng):
+    w, d, wood = rng.uniform(0.8, 1.2), 0.32, _pick(rng, WOOD)
+    p = Piece("console_table", (w, d, 0.95))
+    p.add("top", B(w, d, 0.04, z0=0.78), wood)
+    p.add("top", B(w - 0.1, d - 0.06, 0.12, 0, 0, 0.66), tuple(c * 0.8 for c in wood))  # drawer box
+    _legs(p, "top", wood, w, d, 0.78, t=0.04, inset=0.02)
+    for s in (-1, 1):
+        p.add("metal", B(0.06, 0.015, 0.02, s * w / 4, d / 2 - 0.02, 0.71), METAL)  # drawer pulls
+    p.add("vase", C(0.06, 0.17, 0, -0.03, 0.82, 12), _pick(rng, [CERAMIC, (0.25, 0.35, 0.55), (0.7, 0.35, 0.25)]))
+    return p
+
+
+def coat_rack(rng):
+    h, wood = rng.uniform(1.7, 1.85), _pick(rng, WOOD)
+    p = Piece("coat_rack", (0.5, 0.5, h))
+    for k in range(3):  # tripod feet
+        a = 2 * np.pi * k / 3
+        p.add("wood", B(0.2, 0.04, 0.03, 0.1 * np.cos(a), 0.1 * np.sin(a)), wood)
+    p.add("wood", C(0.022, h, 0, 0, 0.0, 10), wood)
+    for k in range(4):  # hooks near the top, and a coat on one of them
+        a = np.pi / 2 * k
+        p.add("wood", B(0.16, 0.025, 0.025, 0.07 * np.cos(a), 0.07 * np.sin(a), h - 0.12), wood)
+    p.add("coat", B(0.36, 0.14, 0.75, 0, 0.13, h - 0.95), _pick(rng, FABRIC))
+    return p
+
+
+def picture(rng):
+    w, h = float(rng.uniform(0.5, 0.9)), float(rng.uniform(0.4, 0.7))
+    lift = float(rng.uniform(1.25, 1.45))
+    p = Piece("picture", (w, 0.03, lift + h), mounted=True, z0=lift)
+    frame = _pick(rng, [DARK, *WOOD[:3], (0.8, 0.7, 0.3)])
+    p.add("frame", B(w, 0.02, h, 0, -0.005, lift), frame)
+    p.add("canvas", B(w - 0.08, 0.01, h - 0.08, 0, 0.01, lift + 0.04), _pick(rng, [(0.92, 0.9, 0.84), (0.55, 0.7, 0.85)]))
+    for _ in range(3):  # a few blocks of colour: an abstract print
+        bw, bh = float(rng.uniform(0.1, 0.3)) * w, float(rng.uniform(0.15, 0.4)) * h
+        cx = float(rng.uniform(-1, 1)) * (w - 0.1 - bw) / 2
+        cz = lift + 0.05 + float(rng.uniform(0, 1)) * (h - 0.1 - bh)
+        p.add("paint", B(bw, 0.01, bh, cx, 0.015, cz), _pick(rng, FABRIC + PLANT))
+    return p
+
+
 CATALOGUE: dict[str, Callable[[np.random.Generator], Piece]] = {
     f.__name__: f
     for f in [
         bed, wardrobe, nightstand, sofa, armchair, coffee_table, tv_stand, dining_table, chair, fridge, stove,
         counter, kitchen_sink, vanity, toilet, bathtub, shower, desk, office_chair, bookshelf, plant, lamp, rug,
-        washing_machine, shelf,
+        washing_machine, shelf, console_table, coat_rack, picture,
     ]
 }
 
@@ -376,6 +424,46 @@ ROOM_FURNITURE: dict[str, list[tuple[str, str, float]]] = {
     "hallway": [("plant", "corner", 0.5), ("rug", "center", 0.4), ("lamp", "corner", 0.2)],
 }
 
+# Generator 2 (tiny-v2, default-v3): probability 1.0 marks a required piece, which is never dropped; where
+# it does not fit, the house gets another floor plan. Hallways get decor and furniture of their own.
+ROOM_FURNITURE_V2: dict[str, list[tuple[str, str, float]]] = {
+    "bedroom": [("bed", "wall", 1.0), ("nightstand", "beside:0", 0.9), ("wardrobe", "wall", 0.8),
+                ("rug", "center", 0.4), ("desk", "wall", 0.3), ("plant", "corner", 0.4), ("lamp", "corner", 0.3),
+                ("picture", "wall", 0.6)],
+    "living_room": [("sofa", "wall", 1.0), ("coffee_table", "front:0", 0.9), ("tv_stand", "opposite:0", 0.8),
+                    ("armchair", "wall", 0.6), ("rug", "center", 0.6), ("bookshelf", "wall", 0.5),
+                    ("plant", "corner", 0.7), ("lamp", "corner", 0.5), ("picture", "wall", 0.7)],
+    "kitchen": [("fridge", "corner", 1.0), ("stove", "wall", 1.0), ("kitchen_sink", "wall", 1.0),
+                ("counter", "wall", 0.8), ("washing_machine", "wall", 0.25), ("plant", "corner", 0.2)],
+    "dining_room": [("dining_table", "center", 1.0), ("chair", "around:0", 1.0), ("shelf", "wall", 0.5),
+                    ("plant", "corner", 0.6), ("lamp", "corner", 0.3), ("picture", "wall", 0.6)],
+    "bathroom": [("toilet", "wall", 1.0), ("vanity", "wall", 1.0), ("bathtub", "wall", 0.5), ("shower", "corner", 0.6),
+                 ("washing_machine", "wall", 0.25)],
+    "office": [("desk", "wall", 1.0), ("office_chair", "front:0", 1.0), ("bookshelf", "wall", 0.8),
+               ("plant", "corner", 0.5), ("lamp", "corner", 0.4), ("armchair", "wall", 0.2), ("picture", "wall", 0.5)],
+    "laundry_room": [("washing_machine", "wall", 1.0), ("shelf", "wall", 0.6), ("counter", "wall", 0.4)],
+    "hallway": [("picture", "wall", 1.0), ("console_table", "wall", 0.7), ("coat_rack", "corner", 0.5),
+                ("plant", "corner", 0.5), ("rug", "center", 0.4), ("picture", "wall", 0.5), ("lamp", "corner", 0.2)],
+}
+
+# What a complete room of each type holds (generator 2): scene.json categories, for the tests and checks.
+REQUIRED_CATEGORIES: dict[str, tuple[str, ...]] = {
+    "bedroom": ("bed",), "living_room": ("sofa",), "kitchen": ("fridge", "stove", "sink"),
+    "dining_room": ("dining_table", "chair"), "bathroom": ("toilet", "sink"), "office": ("desk", "office_chair"),
+    "laundry_room": ("washing_machine",), "hallway": ("picture",),
+}
+
+
+def catalogue_v2() -> dict[str, Callable[[np.random.Generator], Piece]]:
+    """Generator 2's catalogue: generator 1's with the detailed builders of :mod:`.catalogue_v2`."""
+    from .catalogue_v2 import REPLACED
+
+    return {**CATALOGUE, **REPLACED}
+
+
+class NoFit(Exception):
+    """A required piece found no place in its room: the floor plan must change."""
+
 
 # --------------------------------------------------------------------------- placement
 
@@ -390,6 +478,7 @@ class Placed:
     y: float
     yaw_deg: int
     wall: int | None = None  # index of the wall side it stands against
+    required: bool = False  # generator 2: never thinned out on a retry
 
     def footprint(self) -> Polygon:
         w, d, _ = self.piece.size
@@ -410,7 +499,7 @@ class Placed:
 
     def bbox(self) -> tuple[list[float], list[float]]:
         x0, y0, x1, y1 = self.footprint().bounds
-        return [x0, y0, 0.0], [x1, y1, self.piece.size[2]]
+        return [x0, y0, self.piece.z0], [x1, y1, self.piece.size[2]]
 
 
 # Wall sides of a room interior: 0 south (y0, faces +y), 1 north (y1, faces -y), 2 west (x0, faces +x), 3 east (x1, faces -x).
@@ -453,13 +542,30 @@ def _front_offset(p: Placed, dist: float) -> tuple[float, float]:
     return p.x + fx * reach, p.y + fy * reach
 
 
-def furnish_room(house: House, room: Room, rng: np.random.Generator) -> list[Placed]:
-    """Place the furniture of one room. Pieces that find no valid spot are left out."""
+def furnish_room(house: House, room: Room, rng: np.random.Generator, generator: int = 1) -> list[Placed]:
+    """Place the furniture of one room.
+
+    Generator 1 (tiny-v1, default-v1/v2) leaves out any piece that finds no valid spot. Generator 2
+    marks the pieces of probability 1 as required: they get a systematic search of the room after the
+    random tries, and raise :class:`NoFit` if that fails too, so that the caller changes the floor plan.
+    It also keeps rounded positions inside the room, pulls the office chair clear of the desk's margin,
+    and hangs wall decor.
+    """
     interior = room.interior(house.wall_thickness)
     inner = sbox(*interior)
     keepout = _door_keepout(house, room)
     placed: list[Placed] = []
     anchors: dict[int, Placed | None] = {}
+    table = ROOM_FURNITURE if generator == 1 else ROOM_FURNITURE_V2
+
+    def overlaps(p: Placed, q: Placed) -> bool:
+        if q.piece.walkable:
+            return False
+        if p.piece.mounted != q.piece.mounted:  # decor on a wall and a floor piece in front of it
+            low, high = (q, p) if p.piece.mounted else (p, q)
+            if low.piece.size[2] <= high.piece.z0:
+                return False
+        return p.footprint().buffer(0.05).intersects(q.footprint())
 
     def free(p: Placed) -> bool:
         fp = p.footprint()
@@ -469,61 +575,111 @@ def furnish_room(house: House, room: Room, rng: np.random.Generator) -> list[Pla
             return not any(q.piece.walkable and fp.intersects(q.footprint()) for q in placed)
         if any(fp.intersects(z) for z in keepout):
             return False
-        return not any((not q.piece.walkable) and fp.buffer(0.05).intersects(q.footprint()) for q in placed)
+        return not any(overlaps(p, q) for q in placed)
 
-    for k, (name, rule, prob) in enumerate(ROOM_FURNITURE[room.type]):
+    def candidate(piece, kind, anchor, name, side, t, jitter, dist) -> Placed:
+        w, d, _ = piece.size
+        if kind in ("wall", "corner"):
+            gap = 0.0 if piece.mounted else 0.02
+            cand = Placed(piece, room.id, *_against_wall(side, t, interior, w, d, gap), wall=side)
+        elif kind == "center":
+            cx, cy = (interior[0] + interior[2]) / 2, (interior[1] + interior[3]) / 2
+            yaw = 0 if (interior[2] - interior[0]) >= (interior[3] - interior[1]) else 90
+            cand = Placed(piece, room.id, cx + jitter[0], cy + jitter[1], yaw)
+        elif kind == "front":
+            fx, fy = _front_offset(anchor, dist)
+            yaw = anchor.yaw_deg if name == "coffee_table" else (anchor.yaw_deg + 180) % 360
+            fx2, fy2 = fx + (-np.sin(np.deg2rad(anchor.yaw_deg))) * d / 2, fy + np.cos(np.deg2rad(anchor.yaw_deg)) * d / 2
+            cand = Placed(piece, room.id, fx2, fy2, yaw)
+        elif kind == "beside":
+            side = anchor.wall
+            along = np.array([1.0, 0.0]) if side in (0, 1) else np.array([0.0, 1.0])
+            aw = anchor.piece.size[0]
+            off = (aw / 2 + w / 2 + 0.05) * t
+            back = np.array(_against_wall(side, 0.5, interior, w, d)[:2])
+            pos = np.array([anchor.x, anchor.y]) * along + back * (1 - along) + along * off
+            cand = Placed(piece, room.id, float(pos[0]), float(pos[1]), _SIDE_YAW[side], wall=side)
+        elif kind == "opposite":
+            side = {0: 1, 1: 0, 2: 3, 3: 2}[anchor.wall]
+            x, y, yaw = _against_wall(side, 0.5, interior, w, d)
+            if side in (0, 1):
+                x = anchor.x + jitter[0]
+            else:
+                y = anchor.y + jitter[0]
+            cand = Placed(piece, room.id, x, y, yaw, wall=side)
+        else:
+            raise ValueError(f"unknown placement rule {kind!r}")
+        cand.x, cand.y = round(float(cand.x), 3), round(float(cand.y), 3)
+        cand.yaw_deg = int(cand.yaw_deg) % 360
+        if generator >= 2:  # rounding to the millimetre must not push a piece into the wall
+            fw, fd = (w, d) if cand.yaw_deg % 180 == 0 else (d, w)
+            cand.x = min(max(cand.x, np.ceil((interior[0] + fw / 2) * 1000) / 1000), np.floor((interior[2] - fw / 2) * 1000) / 1000)
+            cand.y = min(max(cand.y, np.ceil((interior[1] + fd / 2) * 1000) / 1000), np.floor((interior[3] - fd / 2) * 1000) / 1000)
+        return cand
+
+    def systematic(piece, kind, anchor, name):
+        """Every placement the rule allows, on a grid: the last resort of a required piece."""
+        ts = np.linspace(0, 1, 11)
+        if kind in ("wall", "corner"):
+            order = [0.0, 1.0] + list(ts[1:-1]) if kind == "corner" else list(ts)
+            for t in order:
+                for side in range(4):
+                    yield candidate(piece, kind, anchor, name, side, float(t), (0, 0), 0)
+        elif kind == "center":
+            x0, y0, x1, y1 = interior
+            for dx in np.arange(0, (x1 - x0) / 2, 0.1):
+                for dy in np.arange(0, (y1 - y0) / 2, 0.1):
+                    for sx, sy in ((1, 1), (-1, 1), (1, -1), (-1, -1)):
+                        yield candidate(piece, kind, anchor, name, 0, 0, (sx * dx, sy * dy), 0)
+        elif kind == "front":
+            for dist in np.arange(0.08, 0.6, 0.04):
+                yield candidate(piece, kind, anchor, name, 0, 0, (0, 0), float(dist))
+
+    for k, (name, rule, prob) in enumerate(table[room.type]):
         anchors[k] = None
         if rng.random() > prob:
             continue
+        required = generator >= 2 and prob >= 1.0
         kind, _, ref = rule.partition(":")
         anchor = anchors.get(int(ref)) if ref else None
         if ref and anchor is None:
             continue
         if kind == "around":
-            placed += _chairs_around(anchor, room, rng, free)
+            chairs = _chairs_around(anchor, room, rng, free)
+            if required and not chairs:
+                raise NoFit(f"{room.id} ({room.type}): no {name} fits around the {anchor.piece.category}")
+            for c in chairs:
+                c.required = required
+            placed += chairs
             continue
-        piece = CATALOGUE[name](rng)
-        w, d, _ = piece.size
+        piece = (CATALOGUE if generator == 1 else catalogue_v2())[name](rng)
         got = None
         for _ in range(40):
+            side, t, jitter, dist = 0, 0.0, (0.0, 0.0), 0.0
             if kind in ("wall", "corner"):
                 side = int(rng.integers(4))
                 t = float(rng.choice([0.0, 1.0])) if kind == "corner" else float(rng.uniform(0, 1))
-                cand = Placed(piece, room.id, *_against_wall(side, t, interior, w, d), wall=side)
             elif kind == "center":
-                cx, cy = (interior[0] + interior[2]) / 2, (interior[1] + interior[3]) / 2
-                yaw = 0 if (interior[2] - interior[0]) >= (interior[3] - interior[1]) else 90
-                cand = Placed(piece, room.id, cx + rng.uniform(-0.3, 0.3), cy + rng.uniform(-0.3, 0.3), yaw)
+                jitter = (rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3))
             elif kind == "front":
-                fx, fy = _front_offset(anchor, rng.uniform(0.35, 0.55) if name == "coffee_table" else 0.05)
-                yaw = anchor.yaw_deg if name == "coffee_table" else (anchor.yaw_deg + 180) % 360
-                fx2, fy2 = fx + (-np.sin(np.deg2rad(anchor.yaw_deg))) * d / 2, fy + np.cos(np.deg2rad(anchor.yaw_deg)) * d / 2
-                cand = Placed(piece, room.id, fx2, fy2, yaw)
-            elif kind == "beside":
-                side = anchor.wall
-                along = np.array([1.0, 0.0]) if side in (0, 1) else np.array([0.0, 1.0])
-                s = float(rng.choice([-1, 1]))
-                aw = anchor.piece.size[0]
-                off = (aw / 2 + w / 2 + 0.05) * s
-                back = np.array(_against_wall(side, 0.5, interior, w, d)[:2])
-                pos = np.array([anchor.x, anchor.y]) * along + back * (1 - along) + along * off
-                cand = Placed(piece, room.id, float(pos[0]), float(pos[1]), _SIDE_YAW[side], wall=side)
-            elif kind == "opposite":
-                side = {0: 1, 1: 0, 2: 3, 3: 2}[anchor.wall]
-                x, y, yaw = _against_wall(side, 0.5, interior, w, d)
-                if side in (0, 1):
-                    x = anchor.x + rng.uniform(-0.2, 0.2)
+                if name == "coffee_table":
+                    dist = rng.uniform(0.35, 0.55)
                 else:
-                    y = anchor.y + rng.uniform(-0.2, 0.2)
-                cand = Placed(piece, room.id, x, y, yaw, wall=side)
-            else:
-                raise ValueError(f"unknown placement rule {rule!r}")
-            cand.x, cand.y = round(float(cand.x), 3), round(float(cand.y), 3)
-            cand.yaw_deg = int(cand.yaw_deg) % 360
+                    dist = 0.08 if generator >= 2 else 0.05  # the chair must clear free()'s 5 cm margin
+            elif kind == "beside":
+                t = float(rng.choice([-1, 1]))
+            elif kind == "opposite":
+                jitter = (rng.uniform(-0.2, 0.2), 0.0)
+            cand = candidate(piece, kind, anchor, name, side, t, jitter, dist)
             if free(cand):
                 got = cand
                 break
+        if got is None and required:
+            got = next((c for c in systematic(piece, kind, anchor, name) if free(c)), None)
+            if got is None:
+                raise NoFit(f"{room.id} ({room.type}): the required {name} does not fit")
         if got is not None:
+            got.required = required
             placed.append(got)
             anchors[k] = got
     return placed

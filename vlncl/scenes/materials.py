@@ -155,9 +155,16 @@ def floor_finish(room_type: str, rng: np.random.Generator, key: str) -> Finish:
     raise ValueError(fam)
 
 
-def wall_finish(room_type: str, rng: np.random.Generator, key: str) -> Finish:
-    """Draw the wall finish of one room: paint, or tiles for kitchens and bathrooms."""
+def wall_finish(room_type: str, rng: np.random.Generator, key: str, generator: int = 1) -> Finish:
+    """Draw the wall finish of one room: paint, or tiles for kitchens and bathrooms.
+
+    Generator 2 paints kitchen walls (in light, warm neutrals): walls tiled from floor to ceiling
+    were not what kitchens look like, and their grid filled most kitchen views.
+    """
     fam = WALL_FAMILIES[room_type]
+    if generator >= 2 and room_type == "kitchen":
+        rgb = _hls(rng.uniform(0.08, 0.16), rng.uniform(0.8, 0.9), rng.uniform(0.1, 0.3))
+        return Finish(f"{key}_paint", (*np.round(rgb, 4).tolist(), 1.0), None, specular=0.05, shininess=0.1)
     if fam == "paint":
         (h0, h1), (l0, l1), (s0, s1) = PAINT[room_type]
         rgb = _hls(rng.uniform(h0, h1), rng.uniform(l0, l1), rng.uniform(s0, s1))

@@ -156,10 +156,22 @@ def exterior_wall_mesh(house: House) -> MeshData:
     return out
 
 
-def floor_mesh(house: House, room: Room, tile: float) -> MeshData:
-    """The room's floor slab under its clear interior; its top face is at z = 0."""
+SKIRT_DROP = 0.002  # generator 2: the under-wall skirt's top, just below the floor's
+
+
+def floor_mesh(house: House, room: Room, tile: float, skirt: bool = False) -> MeshData:
+    """The room's floor slab under its clear interior; its top face is at z = 0.
+
+    With ``skirt`` (generator 2), a second slab spans the whole room rectangle, under the walls to
+    their centre lines, with its top 2 mm lower: the rasteriser leaves pinholes where the floor's
+    edge meets the wall's face, and through them the skirt shows instead of the empty background.
+    """
     x0, y0, x1, y1 = room.interior(house.wall_thickness)
-    return box((x0, y0, -FLOOR_THICKNESS), (x1, y1, 0.0), tile)
+    out = box((x0, y0, -FLOOR_THICKNESS), (x1, y1, 0.0), tile)
+    if skirt:
+        rx0, ry0, rx1, ry1 = room.rect
+        out.extend(box((rx0, ry0, -FLOOR_THICKNESS), (rx1, ry1, -SKIRT_DROP), tile))
+    return out
 
 
 def ceiling_mesh(house: House, room: Room) -> MeshData:
@@ -178,13 +190,17 @@ def threshold_mesh(house: House, door) -> MeshData:
     return box((door.line - h, a, -FLOOR_THICKNESS), (door.line + h, b, 0.0))
 
 
-def door_frame_mesh(house: House, door) -> MeshData:
-    """Jamb and head trims, proud of the wall on both sides, so doorways read clearly in images."""
+def door_frame_mesh(house: House, door, lip: float = 0.0) -> MeshData:
+    """Jamb and head trims, proud of the wall on both sides, so doorways read clearly in images.
+
+    ``lip`` (generator 2: 5 mm) brings the trims that far into the opening, so that their faces
+    do not lie in the plane of the wall's cut faces (coplanar faces z-fight in the renders).
+    """
     h = house.wall_thickness / 2 + 0.015
     a, b = door.span
     Hd = house.door_height
     w = FRAME_WIDTH
-    parts = [((a - w, a), (0.0, Hd + w)), ((b, b + w), (0.0, Hd + w)), ((a - w, b + w), (Hd, Hd + w))]
+    parts = [((a - w, a + lip), (0.0, Hd + w)), ((b - lip, b + w), (0.0, Hd + w)), ((a - w, b + w), (Hd - lip, Hd + w))]
     out = MeshData()
     for (s0, s1), (z0, z1) in parts:
         if door.axis == "x":

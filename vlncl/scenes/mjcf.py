@@ -27,6 +27,7 @@ class MjMaterial:
     texture: str | None = None  # file name under textures/
     specular: float = 0.1
     shininess: float = 0.2
+    emission: float = 0.0  # written only when > 0, so scenes without emissive parts keep their bytes
 
 
 @dataclass
@@ -79,7 +80,8 @@ def write_mjcf(
         tex = f' texture={quoteattr("tex_" + Path(m.texture).stem)}' if m.texture else ""
         L.append(
             f"    <material name={quoteattr(m.name)}{tex} rgba=\"{' '.join(_f(c) for c in m.rgba)}\""
-            f' specular="{_f(m.specular)}" shininess="{_f(m.shininess)}"/>'
+            f' specular="{_f(m.specular)}" shininess="{_f(m.shininess)}"'
+            + (f' emission="{_f(m.emission)}"' if m.emission > 0 else "") + "/>"
         )
     for g in geoms:
         L.append(f"    <mesh name={quoteattr(g.name)} file={quoteattr(g.mesh)}/>")

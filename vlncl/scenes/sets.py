@@ -43,6 +43,7 @@ class SceneSet:
     # A set that extends an older one with more training houses keeps the older set's houses, split
     # and episodes this way (house i is generated from (seed, i) alone). 0: every house is dealt.
     split_pool: int = 0
+    generator: int = 1  # the house generator's behaviour (see vlncl.scenes.builder.HouseParams.generator)
 
     def scene_ids(self) -> list[str]:
         width = max(2, len(str(self.n_houses - 1)))
@@ -53,7 +54,7 @@ class SceneSet:
         for i, sid in enumerate(self.scene_ids()):
             house_seed = int(np.random.default_rng([seed, i]).integers(2**31))
             n_rooms = int(np.random.default_rng([house_seed, 0]).integers(self.rooms[0], self.rooms[1] + 1))
-            out.append(HouseParams(sid, house_seed, n_rooms, self.area_scale))
+            out.append(HouseParams(sid, house_seed, n_rooms, self.area_scale, self.generator))
         return out
 
     def splits(self, seed: int) -> dict[str, list[str]]:
@@ -97,12 +98,19 @@ def registered_sets() -> list[str]:
 
 
 # tiny: 5 small houses that build in seconds, for tests (2 seen, 2 val_unseen, 1 test_unseen).
-register(SceneSet("tiny", "tiny-v1", 5, (2, 2, 1), rooms=(4, 5), area_scale=0.85, prefix="tiny"))
-# default: the CPU benchmark, 64 houses of 4-10 rooms. v2 = v1's 40 houses (same houses, val/test split
-# and episodes) plus 24 more training houses: trained on v1's 24, the base agent reached 29.9 SR on
-# val_unseen; on v2's 48, 35.9 (same model and budget), so more training houses is what unseen houses need.
-register(SceneSet("default", "default-v2", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house", split_pool=40))
-# default-v1: the first CPU benchmark (40 houses, 24 / 8 / 8), kept to reproduce its published results.
+# v2 = generator 2: floors closed under the walls, complete rooms, hallway furniture and wall decor.
+register(SceneSet("tiny", "tiny-v2", 5, (2, 2, 1), rooms=(4, 5), area_scale=0.85, prefix="tiny", generator=2))
+# default: the CPU benchmark, 64 houses of 4-10 rooms. v3 = v2's seeds, sizes and split with generator 2
+# (a house whose required furniture does not fit its first floor plan gets another plan, so it may differ).
+register(SceneSet("default", "default-v3", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house", split_pool=40,
+                  generator=2))
+# The earlier versions, kept buildable (generator 1, byte-identical) to reproduce their published results.
+# tiny-v1: the first test set. default-v2 = v1's 40 houses (same houses, val/test split and episodes) plus 24
+# more training houses: trained on v1's 24, the base agent reached 29.9 SR on val_unseen; on v2's 48, 35.9
+# (same model and budget), so more training houses is what unseen houses need. default-v1: the first CPU
+# benchmark (40 houses, 24 / 8 / 8).
+register(SceneSet("tiny-v1", "tiny-v1", 5, (2, 2, 1), rooms=(4, 5), area_scale=0.85, prefix="tiny"))
+register(SceneSet("default-v2", "default-v2", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house", split_pool=40))
 register(SceneSet("default-v1", "default-v1", 40, (24, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house"))
 
 

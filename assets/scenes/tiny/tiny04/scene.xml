@@ -16,14 +16,13 @@
     <texture name="tex_floor_r1" type="2d" file="floor_r1.png"/>
     <texture name="tex_floor_r2" type="2d" file="floor_r2.png"/>
     <texture name="tex_floor_r3" type="2d" file="floor_r3.png"/>
-    <texture name="tex_wall_r1" type="2d" file="wall_r1.png"/>
     <texture name="tex_wall_r3" type="2d" file="wall_r3.png"/>
     <material name="mat_floor_r0" texture="tex_floor_r0" rgba="1 1 1 1" specular="0" shininess="0"/>
     <material name="mat_wall_r0" rgba="0.8617 0.8222 0.6946 1" specular="0.1" shininess="0.2"/>
     <material name="mat_floor_r1" texture="tex_floor_r1" rgba="1 1 1 1" specular="0.3" shininess="0.5"/>
-    <material name="mat_wall_r1" texture="tex_wall_r1" rgba="1 1 1 1" specular="0.4" shininess="0.6"/>
+    <material name="mat_wall_r1" rgba="0.8535 0.8222 0.7907 1" specular="0.1" shininess="0.2"/>
     <material name="mat_floor_r2" texture="tex_floor_r2" rgba="1 1 1 1" specular="0" shininess="0"/>
-    <material name="mat_wall_r2" rgba="0.683 0.7716 0.8397 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_wall_r2" rgba="0.5957 0.6252 0.821 1" specular="0.1" shininess="0.2"/>
     <material name="mat_floor_r3" texture="tex_floor_r3" rgba="1 1 1 1" specular="0.4" shininess="0.6"/>
     <material name="mat_wall_r3" texture="tex_wall_r3" rgba="1 1 1 1" specular="0.4" shininess="0.6"/>
     <material name="mat_ceiling" rgba="0.95 0.95 0.94 1" specular="0.1" shininess="0.2"/>
@@ -32,35 +31,75 @@
     <material name="mat_door_frames" rgba="0.96 0.95 0.92 1" specular="0.1" shininess="0.2"/>
     <material name="mat_o0_sofa_base" rgba="0.28 0.3 0.36 1" specular="0.1" shininess="0.2"/>
     <material name="mat_o0_sofa_feet" rgba="0.08 0.08 0.09 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o0_sofa_cushion" rgba="0.336 0.36 0.432 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o0_sofa_cushion" rgba="0.3304 0.354 0.4248 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o0_sofa_pillow" rgba="0.35 0.45 0.35 1" specular="0.1" shininess="0.2"/>
     <material name="mat_o1_coffee_table_top" rgba="0.82 0.72 0.58 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o2_armchair_base" rgba="0.35 0.45 0.35 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o2_armchair_feet" rgba="0.08 0.08 0.09 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o2_armchair_cushion" rgba="0.42 0.54 0.42 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o2_armchair_base" rgba="0.62 0.3 0.28 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o2_armchair_feet" rgba="0.55 0.38 0.24 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o2_armchair_cushion" rgba="0.7316 0.354 0.3304 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o2_armchair_pillow" rgba="0.93 0.93 0.91 1" specular="0.1" shininess="0.2"/>
     <material name="mat_o3_rug_rug" rgba="0.8 0.62 0.3 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o3_rug_border" rgba="1 0.837 0.405 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o4_plant_pot" rgba="0.72 0.38 0.24 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o4_plant_leaves" rgba="0.3 0.55 0.22 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o5_lamp_metal" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o5_lamp_shade" rgba="0.95 0.9 0.75 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o6_fridge_body" rgba="0.93 0.93 0.91 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o6_fridge_trim" rgba="0.08 0.08 0.09 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o7_stove_body" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o7_stove_top" rgba="0.08 0.08 0.09 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o7_stove_burner" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o8_sink_body" rgba="0.5 0.55 0.6 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o8_sink_top" rgba="0.85 0.82 0.78 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o3_rug_band" rgba="0.9 0.85 0.7 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o3_rug_band2" rgba="0.45 0.5 0.58 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o3_rug_medallion" rgba="0.9 0.85 0.7 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o3_rug_medallion2" rgba="0.8 0.62 0.3 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o3_rug_fringe" rgba="0.9 0.85 0.7 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o4_plant_pot" rgba="0.55 0.6 0.65 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o4_plant_rim" rgba="0.96 0.96 0.96 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o4_plant_soil" rgba="0.25 0.17 0.11 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o4_plant_leaves0" rgba="0.2 0.45 0.18 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o4_plant_leaves1" rgba="0.2 0.475 0.3 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o5_picture_frame" rgba="0.55 0.38 0.24 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o5_picture_canvas" rgba="0.55 0.7 0.85 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o5_picture_paint" rgba="0.3 0.55 0.22 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o6_fridge_body" rgba="0.8184 0.8184 0.8008 1" specular="0.6" shininess="0.6"/>
+    <material name="mat_o6_fridge_kick" rgba="0.05 0.05 0.05 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o6_fridge_door" rgba="0.93 0.93 0.91 1" specular="0.6" shininess="0.6"/>
+    <material name="mat_o6_fridge_handle" rgba="0.85 0.85 0.87 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o6_fridge_gap" rgba="0.04 0.04 0.04 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o6_fridge_note" rgba="0.95 0.9 0.4 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o7_stove_body" rgba="0.74 0.75 0.77 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o7_stove_top" rgba="0.06 0.06 0.07 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o7_stove_knob" rgba="0.08 0.08 0.09 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o7_stove_display" rgba="0.1 0.25 0.3 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o7_stove_burner" rgba="0.3 0.3 0.32 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o7_stove_cap" rgba="0.5 0.5 0.52 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o7_stove_grate" rgba="0.12 0.12 0.13 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o7_stove_door" rgba="0.703 0.7125 0.7315 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o7_stove_window" rgba="0.08 0.08 0.09 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o7_stove_handle" rgba="0.74 0.75 0.77 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o7_stove_trim" rgba="0.592 0.6 0.616 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o8_sink_body" rgba="0.55 0.38 0.24 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o8_sink_top" rgba="0.45 0.42 0.4 1" specular="0.1" shininess="0.2"/>
     <material name="mat_o8_sink_basin" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o9_counter_body" rgba="0.7 0.55 0.38 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o9_counter_top" rgba="0.2 0.2 0.22 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o9_counter_trim" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o10_desk_top" rgba="0.7 0.55 0.38 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o10_desk_monitor" rgba="0.08 0.08 0.09 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o11_toilet_ceramic" rgba="0.96 0.96 0.96 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o11_toilet_seat" rgba="0.96 0.96 0.96 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o12_sink_body" rgba="0.7 0.55 0.38 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o12_sink_basin" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
-    <material name="mat_o12_sink_mirror" rgba="0.75 0.82 0.85 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o9_bed_frame" rgba="0.36 0.24 0.16 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o9_bed_sheet" rgba="0.93 0.93 0.91 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o9_bed_duvet" rgba="0.62 0.3 0.28 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o9_bed_fold" rgba="0.837 0.405 0.378 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o9_bed_patch1" rgba="0.62 0.3 0.28 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o9_bed_patch2" rgba="0.93 0.93 0.91 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o9_bed_patch3" rgba="0.45 0.5 0.58 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o9_bed_patch0" rgba="0.806 0.39 0.364 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o9_bed_pillow" rgba="0.93 0.93 0.91 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o10_wardrobe_body" rgba="0.306 0.204 0.136 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o10_wardrobe_trim" rgba="0.216 0.144 0.096 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o10_wardrobe_door" rgba="0.3888 0.2592 0.1728 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o10_wardrobe_panel" rgba="0.3312 0.2208 0.1472 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o10_wardrobe_metal" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o11_rug_rug" rgba="0.45 0.5 0.58 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o11_rug_band" rgba="0.9 0.85 0.7 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o11_rug_band2" rgba="0.28 0.3 0.36 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o11_rug_medallion" rgba="0.9 0.85 0.7 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o11_rug_medallion2" rgba="0.45 0.5 0.58 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o11_rug_fringe" rgba="0.9 0.85 0.7 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o12_picture_frame" rgba="0.55 0.38 0.24 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o12_picture_canvas" rgba="0.92 0.9 0.84 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o12_picture_paint" rgba="0.16 0.38 0.24 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o13_toilet_ceramic" rgba="0.96 0.96 0.96 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o13_toilet_seat" rgba="0.08 0.08 0.09 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o14_sink_body" rgba="0.82 0.72 0.58 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o14_sink_basin" rgba="0.62 0.63 0.65 1" specular="0.1" shininess="0.2"/>
+    <material name="mat_o14_sink_mirror" rgba="0.75 0.82 0.85 1" specular="0.1" shininess="0.2"/>
     <mesh name="floor_r0" file="floor_r0.obj"/>
     <mesh name="wall_r0" file="wall_r0.obj"/>
     <mesh name="floor_r1" file="floor_r1.obj"/>
@@ -76,34 +115,74 @@
     <mesh name="o0_sofa_base" file="o0_sofa_base.obj"/>
     <mesh name="o0_sofa_feet" file="o0_sofa_feet.obj"/>
     <mesh name="o0_sofa_cushion" file="o0_sofa_cushion.obj"/>
+    <mesh name="o0_sofa_pillow" file="o0_sofa_pillow.obj"/>
     <mesh name="o1_coffee_table_top" file="o1_coffee_table_top.obj"/>
     <mesh name="o2_armchair_base" file="o2_armchair_base.obj"/>
     <mesh name="o2_armchair_feet" file="o2_armchair_feet.obj"/>
     <mesh name="o2_armchair_cushion" file="o2_armchair_cushion.obj"/>
+    <mesh name="o2_armchair_pillow" file="o2_armchair_pillow.obj"/>
     <mesh name="o3_rug_rug" file="o3_rug_rug.obj"/>
-    <mesh name="o3_rug_border" file="o3_rug_border.obj"/>
+    <mesh name="o3_rug_band" file="o3_rug_band.obj"/>
+    <mesh name="o3_rug_band2" file="o3_rug_band2.obj"/>
+    <mesh name="o3_rug_medallion" file="o3_rug_medallion.obj"/>
+    <mesh name="o3_rug_medallion2" file="o3_rug_medallion2.obj"/>
+    <mesh name="o3_rug_fringe" file="o3_rug_fringe.obj"/>
     <mesh name="o4_plant_pot" file="o4_plant_pot.obj"/>
-    <mesh name="o4_plant_leaves" file="o4_plant_leaves.obj"/>
-    <mesh name="o5_lamp_metal" file="o5_lamp_metal.obj"/>
-    <mesh name="o5_lamp_shade" file="o5_lamp_shade.obj"/>
+    <mesh name="o4_plant_rim" file="o4_plant_rim.obj"/>
+    <mesh name="o4_plant_soil" file="o4_plant_soil.obj"/>
+    <mesh name="o4_plant_leaves0" file="o4_plant_leaves0.obj"/>
+    <mesh name="o4_plant_leaves1" file="o4_plant_leaves1.obj"/>
+    <mesh name="o5_picture_frame" file="o5_picture_frame.obj"/>
+    <mesh name="o5_picture_canvas" file="o5_picture_canvas.obj"/>
+    <mesh name="o5_picture_paint" file="o5_picture_paint.obj"/>
     <mesh name="o6_fridge_body" file="o6_fridge_body.obj"/>
-    <mesh name="o6_fridge_trim" file="o6_fridge_trim.obj"/>
+    <mesh name="o6_fridge_kick" file="o6_fridge_kick.obj"/>
+    <mesh name="o6_fridge_door" file="o6_fridge_door.obj"/>
+    <mesh name="o6_fridge_handle" file="o6_fridge_handle.obj"/>
+    <mesh name="o6_fridge_gap" file="o6_fridge_gap.obj"/>
+    <mesh name="o6_fridge_note" file="o6_fridge_note.obj"/>
     <mesh name="o7_stove_body" file="o7_stove_body.obj"/>
     <mesh name="o7_stove_top" file="o7_stove_top.obj"/>
+    <mesh name="o7_stove_knob" file="o7_stove_knob.obj"/>
+    <mesh name="o7_stove_display" file="o7_stove_display.obj"/>
     <mesh name="o7_stove_burner" file="o7_stove_burner.obj"/>
+    <mesh name="o7_stove_cap" file="o7_stove_cap.obj"/>
+    <mesh name="o7_stove_grate" file="o7_stove_grate.obj"/>
+    <mesh name="o7_stove_door" file="o7_stove_door.obj"/>
+    <mesh name="o7_stove_window" file="o7_stove_window.obj"/>
+    <mesh name="o7_stove_handle" file="o7_stove_handle.obj"/>
+    <mesh name="o7_stove_trim" file="o7_stove_trim.obj"/>
     <mesh name="o8_sink_body" file="o8_sink_body.obj"/>
     <mesh name="o8_sink_top" file="o8_sink_top.obj"/>
     <mesh name="o8_sink_basin" file="o8_sink_basin.obj"/>
-    <mesh name="o9_counter_body" file="o9_counter_body.obj"/>
-    <mesh name="o9_counter_top" file="o9_counter_top.obj"/>
-    <mesh name="o9_counter_trim" file="o9_counter_trim.obj"/>
-    <mesh name="o10_desk_top" file="o10_desk_top.obj"/>
-    <mesh name="o10_desk_monitor" file="o10_desk_monitor.obj"/>
-    <mesh name="o11_toilet_ceramic" file="o11_toilet_ceramic.obj"/>
-    <mesh name="o11_toilet_seat" file="o11_toilet_seat.obj"/>
-    <mesh name="o12_sink_body" file="o12_sink_body.obj"/>
-    <mesh name="o12_sink_basin" file="o12_sink_basin.obj"/>
-    <mesh name="o12_sink_mirror" file="o12_sink_mirror.obj"/>
+    <mesh name="o9_bed_frame" file="o9_bed_frame.obj"/>
+    <mesh name="o9_bed_sheet" file="o9_bed_sheet.obj"/>
+    <mesh name="o9_bed_duvet" file="o9_bed_duvet.obj"/>
+    <mesh name="o9_bed_fold" file="o9_bed_fold.obj"/>
+    <mesh name="o9_bed_patch1" file="o9_bed_patch1.obj"/>
+    <mesh name="o9_bed_patch2" file="o9_bed_patch2.obj"/>
+    <mesh name="o9_bed_patch3" file="o9_bed_patch3.obj"/>
+    <mesh name="o9_bed_patch0" file="o9_bed_patch0.obj"/>
+    <mesh name="o9_bed_pillow" file="o9_bed_pillow.obj"/>
+    <mesh name="o10_wardrobe_body" file="o10_wardrobe_body.obj"/>
+    <mesh name="o10_wardrobe_trim" file="o10_wardrobe_trim.obj"/>
+    <mesh name="o10_wardrobe_door" file="o10_wardrobe_door.obj"/>
+    <mesh name="o10_wardrobe_panel" file="o10_wardrobe_panel.obj"/>
+    <mesh name="o10_wardrobe_metal" file="o10_wardrobe_metal.obj"/>
+    <mesh name="o11_rug_rug" file="o11_rug_rug.obj"/>
+    <mesh name="o11_rug_band" file="o11_rug_band.obj"/>
+    <mesh name="o11_rug_band2" file="o11_rug_band2.obj"/>
+    <mesh name="o11_rug_medallion" file="o11_rug_medallion.obj"/>
+    <mesh name="o11_rug_medallion2" file="o11_rug_medallion2.obj"/>
+    <mesh name="o11_rug_fringe" file="o11_rug_fringe.obj"/>
+    <mesh name="o12_picture_frame" file="o12_picture_frame.obj"/>
+    <mesh name="o12_picture_canvas" file="o12_picture_canvas.obj"/>
+    <mesh name="o12_picture_paint" file="o12_picture_paint.obj"/>
+    <mesh name="o13_toilet_ceramic" file="o13_toilet_ceramic.obj"/>
+    <mesh name="o13_toilet_seat" file="o13_toilet_seat.obj"/>
+    <mesh name="o14_sink_body" file="o14_sink_body.obj"/>
+    <mesh name="o14_sink_basin" file="o14_sink_basin.obj"/>
+    <mesh name="o14_sink_mirror" file="o14_sink_mirror.obj"/>
   </asset>
   <worldbody>
     <light type="directional" dir="-0.35 -0.55 -0.76" castshadow="false" diffuse="0.32 0.32 0.32" specular="0 0 0"/>
@@ -124,33 +203,73 @@
     <geom name="o0_sofa_base" mesh="o0_sofa_base" material="mat_o0_sofa_base" group="2"/>
     <geom name="o0_sofa_feet" mesh="o0_sofa_feet" material="mat_o0_sofa_feet" group="2"/>
     <geom name="o0_sofa_cushion" mesh="o0_sofa_cushion" material="mat_o0_sofa_cushion" group="2"/>
+    <geom name="o0_sofa_pillow" mesh="o0_sofa_pillow" material="mat_o0_sofa_pillow" group="2"/>
     <geom name="o1_coffee_table_top" mesh="o1_coffee_table_top" material="mat_o1_coffee_table_top" group="2"/>
     <geom name="o2_armchair_base" mesh="o2_armchair_base" material="mat_o2_armchair_base" group="2"/>
     <geom name="o2_armchair_feet" mesh="o2_armchair_feet" material="mat_o2_armchair_feet" group="2"/>
     <geom name="o2_armchair_cushion" mesh="o2_armchair_cushion" material="mat_o2_armchair_cushion" group="2"/>
+    <geom name="o2_armchair_pillow" mesh="o2_armchair_pillow" material="mat_o2_armchair_pillow" group="2"/>
     <geom name="o3_rug_rug" mesh="o3_rug_rug" material="mat_o3_rug_rug" group="3"/>
-    <geom name="o3_rug_border" mesh="o3_rug_border" material="mat_o3_rug_border" group="3"/>
+    <geom name="o3_rug_band" mesh="o3_rug_band" material="mat_o3_rug_band" group="3"/>
+    <geom name="o3_rug_band2" mesh="o3_rug_band2" material="mat_o3_rug_band2" group="3"/>
+    <geom name="o3_rug_medallion" mesh="o3_rug_medallion" material="mat_o3_rug_medallion" group="3"/>
+    <geom name="o3_rug_medallion2" mesh="o3_rug_medallion2" material="mat_o3_rug_medallion2" group="3"/>
+    <geom name="o3_rug_fringe" mesh="o3_rug_fringe" material="mat_o3_rug_fringe" group="3"/>
     <geom name="o4_plant_pot" mesh="o4_plant_pot" material="mat_o4_plant_pot" group="2"/>
-    <geom name="o4_plant_leaves" mesh="o4_plant_leaves" material="mat_o4_plant_leaves" group="2"/>
-    <geom name="o5_lamp_metal" mesh="o5_lamp_metal" material="mat_o5_lamp_metal" group="2"/>
-    <geom name="o5_lamp_shade" mesh="o5_lamp_shade" material="mat_o5_lamp_shade" group="2"/>
+    <geom name="o4_plant_rim" mesh="o4_plant_rim" material="mat_o4_plant_rim" group="2"/>
+    <geom name="o4_plant_soil" mesh="o4_plant_soil" material="mat_o4_plant_soil" group="2"/>
+    <geom name="o4_plant_leaves0" mesh="o4_plant_leaves0" material="mat_o4_plant_leaves0" group="2"/>
+    <geom name="o4_plant_leaves1" mesh="o4_plant_leaves1" material="mat_o4_plant_leaves1" group="2"/>
+    <geom name="o5_picture_frame" mesh="o5_picture_frame" material="mat_o5_picture_frame" group="2"/>
+    <geom name="o5_picture_canvas" mesh="o5_picture_canvas" material="mat_o5_picture_canvas" group="2"/>
+    <geom name="o5_picture_paint" mesh="o5_picture_paint" material="mat_o5_picture_paint" group="2"/>
     <geom name="o6_fridge_body" mesh="o6_fridge_body" material="mat_o6_fridge_body" group="2"/>
-    <geom name="o6_fridge_trim" mesh="o6_fridge_trim" material="mat_o6_fridge_trim" group="2"/>
+    <geom name="o6_fridge_kick" mesh="o6_fridge_kick" material="mat_o6_fridge_kick" group="2"/>
+    <geom name="o6_fridge_door" mesh="o6_fridge_door" material="mat_o6_fridge_door" group="2"/>
+    <geom name="o6_fridge_handle" mesh="o6_fridge_handle" material="mat_o6_fridge_handle" group="2"/>
+    <geom name="o6_fridge_gap" mesh="o6_fridge_gap" material="mat_o6_fridge_gap" group="2"/>
+    <geom name="o6_fridge_note" mesh="o6_fridge_note" material="mat_o6_fridge_note" group="2"/>
     <geom name="o7_stove_body" mesh="o7_stove_body" material="mat_o7_stove_body" group="2"/>
     <geom name="o7_stove_top" mesh="o7_stove_top" material="mat_o7_stove_top" group="2"/>
+    <geom name="o7_stove_knob" mesh="o7_stove_knob" material="mat_o7_stove_knob" group="2"/>
+    <geom name="o7_stove_display" mesh="o7_stove_display" material="mat_o7_stove_display" group="2"/>
     <geom name="o7_stove_burner" mesh="o7_stove_burner" material="mat_o7_stove_burner" group="2"/>
+    <geom name="o7_stove_cap" mesh="o7_stove_cap" material="mat_o7_stove_cap" group="2"/>
+    <geom name="o7_stove_grate" mesh="o7_stove_grate" material="mat_o7_stove_grate" group="2"/>
+    <geom name="o7_stove_door" mesh="o7_stove_door" material="mat_o7_stove_door" group="2"/>
+    <geom name="o7_stove_window" mesh="o7_stove_window" material="mat_o7_stove_window" group="2"/>
+    <geom name="o7_stove_handle" mesh="o7_stove_handle" material="mat_o7_stove_handle" group="2"/>
+    <geom name="o7_stove_trim" mesh="o7_stove_trim" material="mat_o7_stove_trim" group="2"/>
     <geom name="o8_sink_body" mesh="o8_sink_body" material="mat_o8_sink_body" group="2"/>
     <geom name="o8_sink_top" mesh="o8_sink_top" material="mat_o8_sink_top" group="2"/>
     <geom name="o8_sink_basin" mesh="o8_sink_basin" material="mat_o8_sink_basin" group="2"/>
-    <geom name="o9_counter_body" mesh="o9_counter_body" material="mat_o9_counter_body" group="2"/>
-    <geom name="o9_counter_top" mesh="o9_counter_top" material="mat_o9_counter_top" group="2"/>
-    <geom name="o9_counter_trim" mesh="o9_counter_trim" material="mat_o9_counter_trim" group="2"/>
-    <geom name="o10_desk_top" mesh="o10_desk_top" material="mat_o10_desk_top" group="2"/>
-    <geom name="o10_desk_monitor" mesh="o10_desk_monitor" material="mat_o10_desk_monitor" group="2"/>
-    <geom name="o11_toilet_ceramic" mesh="o11_toilet_ceramic" material="mat_o11_toilet_ceramic" group="2"/>
-    <geom name="o11_toilet_seat" mesh="o11_toilet_seat" material="mat_o11_toilet_seat" group="2"/>
-    <geom name="o12_sink_body" mesh="o12_sink_body" material="mat_o12_sink_body" group="2"/>
-    <geom name="o12_sink_basin" mesh="o12_sink_basin" material="mat_o12_sink_basin" group="2"/>
-    <geom name="o12_sink_mirror" mesh="o12_sink_mirror" material="mat_o12_sink_mirror" group="2"/>
+    <geom name="o9_bed_frame" mesh="o9_bed_frame" material="mat_o9_bed_frame" group="2"/>
+    <geom name="o9_bed_sheet" mesh="o9_bed_sheet" material="mat_o9_bed_sheet" group="2"/>
+    <geom name="o9_bed_duvet" mesh="o9_bed_duvet" material="mat_o9_bed_duvet" group="2"/>
+    <geom name="o9_bed_fold" mesh="o9_bed_fold" material="mat_o9_bed_fold" group="2"/>
+    <geom name="o9_bed_patch1" mesh="o9_bed_patch1" material="mat_o9_bed_patch1" group="2"/>
+    <geom name="o9_bed_patch2" mesh="o9_bed_patch2" material="mat_o9_bed_patch2" group="2"/>
+    <geom name="o9_bed_patch3" mesh="o9_bed_patch3" material="mat_o9_bed_patch3" group="2"/>
+    <geom name="o9_bed_patch0" mesh="o9_bed_patch0" material="mat_o9_bed_patch0" group="2"/>
+    <geom name="o9_bed_pillow" mesh="o9_bed_pillow" material="mat_o9_bed_pillow" group="2"/>
+    <geom name="o10_wardrobe_body" mesh="o10_wardrobe_body" material="mat_o10_wardrobe_body" group="2"/>
+    <geom name="o10_wardrobe_trim" mesh="o10_wardrobe_trim" material="mat_o10_wardrobe_trim" group="2"/>
+    <geom name="o10_wardrobe_door" mesh="o10_wardrobe_door" material="mat_o10_wardrobe_door" group="2"/>
+    <geom name="o10_wardrobe_panel" mesh="o10_wardrobe_panel" material="mat_o10_wardrobe_panel" group="2"/>
+    <geom name="o10_wardrobe_metal" mesh="o10_wardrobe_metal" material="mat_o10_wardrobe_metal" group="2"/>
+    <geom name="o11_rug_rug" mesh="o11_rug_rug" material="mat_o11_rug_rug" group="3"/>
+    <geom name="o11_rug_band" mesh="o11_rug_band" material="mat_o11_rug_band" group="3"/>
+    <geom name="o11_rug_band2" mesh="o11_rug_band2" material="mat_o11_rug_band2" group="3"/>
+    <geom name="o11_rug_medallion" mesh="o11_rug_medallion" material="mat_o11_rug_medallion" group="3"/>
+    <geom name="o11_rug_medallion2" mesh="o11_rug_medallion2" material="mat_o11_rug_medallion2" group="3"/>
+    <geom name="o11_rug_fringe" mesh="o11_rug_fringe" material="mat_o11_rug_fringe" group="3"/>
+    <geom name="o12_picture_frame" mesh="o12_picture_frame" material="mat_o12_picture_frame" group="2"/>
+    <geom name="o12_picture_canvas" mesh="o12_picture_canvas" material="mat_o12_picture_canvas" group="2"/>
+    <geom name="o12_picture_paint" mesh="o12_picture_paint" material="mat_o12_picture_paint" group="2"/>
+    <geom name="o13_toilet_ceramic" mesh="o13_toilet_ceramic" material="mat_o13_toilet_ceramic" group="2"/>
+    <geom name="o13_toilet_seat" mesh="o13_toilet_seat" material="mat_o13_toilet_seat" group="2"/>
+    <geom name="o14_sink_body" mesh="o14_sink_body" material="mat_o14_sink_body" group="2"/>
+    <geom name="o14_sink_basin" mesh="o14_sink_basin" material="mat_o14_sink_basin" group="2"/>
+    <geom name="o14_sink_mirror" mesh="o14_sink_mirror" material="mat_o14_sink_mirror" group="2"/>
   </worldbody>
 </mujoco>

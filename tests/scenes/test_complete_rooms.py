@@ -1,0 +1,55 @@
+"""Rooms are complete: every house of every set made by generator 2 holds each room type's defining furniture.
+
+The sets of generator 1 (tiny-v1, default-v1, default-v2) are kept byte-identical to reproduce their
+published results, missing fridges and all; see tests/scenes/test_determinism.py.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from vlncl.scenes.furniture import REQUIRED_CATEGORIES, ROOM_FURNITURE_V2
+from vlncl.scenes.sets import build_set, get_set, registered_sets
+
+NEW_SETS = [n for n in registered_sets() if get_set(n).generator >= 2]
+
+
+def _incomplete(scene_dir: Path) -> list[str]:
+    s = json.loads((scene_dir / "scene.json").read_text())
+    out = []
+    for r in s["rooms"]:
+        cats = [o["category"] for o in s["objects"] if o["room"] == r["id"]]
+        out += [f"{s['scene_id']}/{r['id']} ({r['type']}) has no {c}" for c in REQUIRED_CATEGORIES[r["type"]] if c not in cats]
+        if not cats:
+            out.append(f"{s['scene_id']}/{r['id']} ({r['type']}) is empty")
+    return out
+
+
+def test_every_room_type_has_required_pieces():
+    assert set(REQUIRED_CATEGORIES) == set(ROOM_FURNITURE_V2)
+    assert {"tiny", "default"} <= set(NEW_SETS)
+
+
+@pytest.mark.parametrize("name", NEW_SETS)
+def test_every_house_is_complete(name, tmp_path, tiny_dir):
+    s = get_set(name)
+    d = tiny_dir if name == "tiny" else build_set(name, tmp_path / name, workers=2, progress=False)
+    ids = (d / "scenes.txt").read_text().split()
+    assert len(ids) == s.n_houses
+    problems = [p for sid in ids for p in _incomplete(d / sid)]
+    assert problems == [], f"{len(problems)} incomplete rooms in {s.version}, e.g. {problems[:5]}"
+
+
+def test_the_check_finds_a_missing_piece(tmp_path, tiny_dir):
+    import shutil
+
+    d = tmp_path / "tiny00"
+    shutil.copytree(tiny_dir / "tiny00", d)
+    s = json.loads((d / "scene.json").read_text())
+    kitchen = next(r["id"] for r in s["rooms"] if r["type"] == "kitchen")
+    s["objects"] = [o for o in s["objects"] if not (o["room"] == kitchen and o["category"] == "fridge")]
+    (d / "scene.json").write_text(json.dumps(s))
+    assert _incomplete(d) == [f"tiny00/{kitchen} (kitchen) has no fridge"]
