@@ -14,7 +14,9 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
-from .furniture import CERAMIC, DARK, FABRIC, METAL, PLANT, WHITE, WOOD, B, C, Piece, S, _legs, _pick, bookshelf
+from .furniture import (
+    CERAMIC, DARK, FABRIC, METAL, PLANT, WHITE, WOOD, B, C, Piece, S, _legs, _pick, bookshelf, tub_shell,
+)
 
 GLASS = (0.55, 0.62, 0.66)
 STEEL = (0.74, 0.75, 0.77)
@@ -387,12 +389,7 @@ def shower(rng):
 def bathtub(rng):
     w, d = rng.uniform(1.5, 1.75), 0.75
     p = Piece("bathtub", (w, d, 0.85))
-    t = 0.08
-    p.add("tub", B(w, d, 0.1), CERAMIC)
-    p.add("tub", B(w, t, 0.48, 0, -d / 2 + t / 2, 0.1), CERAMIC)
-    p.add("tub", B(w, t, 0.48, 0, d / 2 - t / 2, 0.1), CERAMIC)
-    p.add("tub", B(t, d - 2 * t, 0.48, -w / 2 + t / 2, 0, 0.1), CERAMIC)
-    p.add("tub", B(t, d - 2 * t, 0.48, w / 2 - t / 2, 0, 0.1), CERAMIC)
+    t = tub_shell(p, w, d)
     p.add("rim", B(w + 0.02, d + 0.02, 0.03, 0, 0, 0.58), (0.98, 0.98, 0.97))
     p.add("inside", B(w - 2 * t, d - 2 * t, 0.005, 0, 0, 0.1), (0.86, 0.88, 0.9))
     p.add("water", B(w - 2 * t, d - 2 * t, 0.01, 0, 0, 0.32), (0.55, 0.75, 0.85), 0.6)

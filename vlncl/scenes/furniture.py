@@ -233,15 +233,20 @@ def toilet(rng):
     return p
 
 
-def bathtub(rng):
-    w, d = rng.uniform(1.5, 1.75), 0.75
-    p = Piece("bathtub", (w, d, 0.58))
-    t = 0.08
+def tub_shell(p: Piece, w: float, d: float, t: float = 0.08) -> float:
+    """A bathtub's base and four walls (0.58 m high) as the ``tub`` part; returns the wall thickness."""
     p.add("tub", B(w, d, 0.1), CERAMIC)
     p.add("tub", B(w, t, 0.48, 0, -d / 2 + t / 2, 0.1), CERAMIC)
     p.add("tub", B(w, t, 0.48, 0, d / 2 - t / 2, 0.1), CERAMIC)
     p.add("tub", B(t, d - 2 * t, 0.48, -w / 2 + t / 2, 0, 0.1), CERAMIC)
     p.add("tub", B(t, d - 2 * t, 0.48, w / 2 - t / 2, 0, 0.1), CERAMIC)
+    return t
+
+
+def bathtub(rng):
+    w, d = rng.uniform(1.5, 1.75), 0.75
+    p = Piece("bathtub", (w, d, 0.58))
+    t = tub_shell(p, w, d)
     p.add("water", B(w - 2 * t, d - 2 * t, 0.01, 0, 0, 0.35), (0.55, 0.75, 0.85))
     return p
 

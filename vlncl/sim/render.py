@@ -173,18 +173,22 @@ class PanoramaRenderer:
         d = np.float32(-0.5) * d
         return (d / (zbuf.astype(np.float64) + c)).astype(np.float32)
 
-    def render_view(self, position, heading: float, elevation: float):
-        """One view from ``position`` (camera x, y, z): (H, W, 3) uint8 RGB and, if enabled, (H, W) float32 depth."""
-        mj = self._mj
+    def _draw(self, caller: str, position, heading: float, elevation: float) -> None:
+        """Aim the GL camera and draw the scene into the offscreen buffer."""
         if self._con is None:
-            raise RuntimeError("render_view called after close()")
+            raise RuntimeError(f"{caller} called after close()")
         fwd, up = camera_axes(heading, elevation)
         for c in self._scn.camera:
             c.pos[:] = position
             c.forward[:] = fwd
             c.up[:] = up
         self._gl.make_current()
-        mj.mjr_render(self._rect, self._scn, self._con)
+        self._mj.mjr_render(self._rect, self._scn, self._con)
+
+    def render_view(self, position, heading: float, elevation: float):
+        """One view from ``position`` (camera x, y, z): (H, W, 3) uint8 RGB and, if enabled, (H, W) float32 depth."""
+        mj = self._mj
+        self._draw("render_view", position, heading, elevation)
         if self.want_depth:
             mj.mjr_readPixels(self._rgb_buf, self._depth_buf, self._rect, self._con)
             return np.flipud(self._rgb_buf).copy(), self._to_metres(np.flipud(self._depth_buf))
@@ -198,20 +202,12 @@ class PanoramaRenderer:
         it shows exactly which geoms the colour renders contain.
         """
         mj = self._mj
-        if self._con is None:
-            raise RuntimeError("render_segmentation called after close()")
         flags = self._scn.flags
         seg, idc = mj.mjtRndFlag.mjRND_SEGMENT, mj.mjtRndFlag.mjRND_IDCOLOR
         old = flags[seg], flags[idc]
         flags[seg] = flags[idc] = 1
         try:
-            fwd, up = camera_axes(heading, elevation)
-            for c in self._scn.camera:
-                c.pos[:] = position
-                c.forward[:] = fwd
-                c.up[:] = up
-            self._gl.make_current()
-            mj.mjr_render(self._rect, self._scn, self._con)
+            self._draw("render_segmentation", position, heading, elevation)
             buf = np.empty((self.resolution, self.resolution, 3), np.uint8)
             mj.mjr_readPixels(buf, None, self._rect, self._con)
         finally:
