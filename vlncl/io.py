@@ -14,6 +14,30 @@ import tempfile
 from pathlib import Path
 from typing import Any, Iterator
 
+from .errors import VlnclError
+
+
+def check_id(value, what: str, source: str) -> str:
+    """The one rule for every id that becomes part of a path or an HDF5 key (scene, scan, viewpoint, split...).
+
+    An id must be a non-empty string with no path separator, no ``..``, no NUL or other control
+    character, and not absolute: so an id read from any file, or given on the command line, can never
+    name a file outside the folder it is joined to, nor a nested HDF5 group. ``source`` names where
+    the id came from (file and line or field), for the error.
+    """
+    bad = (
+        "is not a string" if not isinstance(value, str)
+        else "is empty" if not value
+        else "contains a path separator" if "/" in value or "\\" in value
+        else "contains '..'" if ".." in value
+        else "contains a control character" if any(ord(c) < 32 or ord(c) == 127 for c in value)
+        else "is an absolute path" if os.path.isabs(value) or value.startswith("~")
+        else None
+    )
+    if bad:
+        raise VlnclError(f"{source}: {what} {value!r} {bad} (ids may not contain '/', '\\', '..' or control characters)")
+    return value
+
 
 def _umask() -> int:
     mask = os.umask(0)

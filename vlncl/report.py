@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import VlnclError
-from .io import atomic_write_json, atomic_write_text, read_json
+from .io import atomic_write_json, atomic_write_text, check_id, read_json
 
 SPLIT_ORDER = ("train_seen", "val_seen", "val_unseen")
 
@@ -57,6 +57,7 @@ def load_results(paths: list[str | Path]) -> list[dict]:
         missing = [k for k in REQUIRED if not isinstance(r, dict) or k not in r]
         if missing:
             raise VlnclError(f"{f}: not a run-continual results file (missing {', '.join(missing)})")
+        check_id(r["split"], "split (field 'split')", str(f))  # it becomes part of plot file names
         r["_path"] = str(f)
         res.append(r)
     return res

@@ -53,7 +53,7 @@ def load_episodes(path: str | Path, graphs: Graphs) -> list[dict]:
         for f in REQUIRED:
             if f not in ep:
                 raise VlnclError(f"{where}: missing field '{f}'")
-        if ep["scan"] not in graphs:
+        if not isinstance(ep["scan"], str) or ep["scan"] not in graphs:
             raise VlnclError(f"{where}: scan {ep['scan']!r} is not among the scenes in {graphs.root}")
         instr = ep["instructions"]
         if not isinstance(instr, list) or not instr or not all(isinstance(t, str) and t.strip() for t in instr):

@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import VlnclError
+from ..io import check_id, read_json
 from ..scenes.folder import read_scene_ids
 from ..sim.workers import render_worker
 from .store import StoreWriter, key
@@ -41,10 +42,18 @@ def list_jobs(scenes_dir: Path) -> tuple[list[Job], str]:
         p = scenes_dir / sid / "scene.json"
         if not p.is_file():
             raise VlnclError(f"{p}: missing (scene {sid} is listed in scenes.txt)")
-        s = json.loads(p.read_text())
-        versions.add(s.get("scene_set", "custom"))
-        for v in s["viewpoints"]:
-            jobs.append(Job(sid, v["id"], tuple(v["position"])))
+        s = read_json(p, "scene file")
+        if not isinstance(s, dict) or not isinstance(s.get("viewpoints"), list):
+            raise VlnclError(f"{p}: expected an object with a 'viewpoints' list")
+        versions.add(str(s.get("scene_set", "custom")))
+        for k, v in enumerate(s["viewpoints"]):
+            where = f"{p}: viewpoints[{k}]"
+            if not isinstance(v, dict) or "id" not in v or "position" not in v:
+                raise VlnclError(f"{where}: expected an object with 'id' and 'position'")
+            pos = v["position"]
+            if not (isinstance(pos, list) and len(pos) == 3 and all(isinstance(c, (int, float)) and np.isfinite(c) for c in pos)):
+                raise VlnclError(f"{where}: field 'position' must be 3 finite numbers")
+            jobs.append(Job(sid, check_id(v["id"], "viewpoint id (field 'id')", where), tuple(pos)))
     return jobs, ",".join(sorted(versions))
 
 

@@ -18,7 +18,7 @@ import networkx as nx
 import numpy as np
 
 from ..errors import VlnclError
-from ..io import read_json
+from ..io import check_id, read_json
 
 
 def make_entries(ids: list[str], cams: np.ndarray, height: float, visible: np.ndarray, unobstructed: np.ndarray) -> list[dict]:
@@ -59,6 +59,7 @@ def validate_entries(entries, source: str) -> None:
         for key in ("image_id", "pose", "included", "unobstructed"):
             if key not in e:
                 raise VlnclError(f"{where}: missing field '{key}'")
+        check_id(e["image_id"], "viewpoint id (field 'image_id')", where)
         where = f"{source}: viewpoint {e['image_id']}"
         pose = e["pose"]
         if not (isinstance(pose, list) and len(pose) == 16 and all(isinstance(v, (int, float)) for v in pose)):
@@ -112,12 +113,16 @@ def connectivity_files(root: str | Path) -> dict[str, Path]:
     * a vlncl scene-set folder: ``root/scenes.txt`` and ``root/<scan>/connectivity.json``;
     * Matterport3DSimulator's: ``root/scans.txt`` and ``root/<scan>_connectivity.json``.
     """
+    from ..io import check_id
+    from .folder import read_id_list
+
     root = Path(root)
     if (root / "scenes.txt").is_file():
-        return {s: root / s / "connectivity.json" for s in (root / "scenes.txt").read_text().split()}
+        return {s: root / s / "connectivity.json" for s in read_id_list(root / "scenes.txt", "scene id")}
     if (root / "scans.txt").is_file():
-        return {s: root / f"{s}_connectivity.json" for s in (root / "scans.txt").read_text().split()}
-    found = {p.name[: -len("_connectivity.json")]: p for p in sorted(root.glob("*_connectivity.json"))}
+        return {s: root / f"{s}_connectivity.json" for s in read_id_list(root / "scans.txt", "scan id")}
+    found = {check_id(p.name[: -len("_connectivity.json")], "scan id", str(p)): p
+             for p in sorted(root.glob("*_connectivity.json"))}
     if found:
         return found
     raise VlnclError(f"{root}: no scenes.txt, scans.txt or *_connectivity.json files (expected a scene-set or Matterport connectivity folder)")

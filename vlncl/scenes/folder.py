@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import VlnclError
+from ..io import check_id
 
 
 def check_scene_id(scene_id: str) -> str:
@@ -19,12 +20,25 @@ def check_scene_id(scene_id: str) -> str:
     return scene_id
 
 
+def read_id_list(p: Path, what: str) -> list[str]:
+    """The ids of a listing file, one a line (``scenes.txt``, ``scans.txt``), each checked by :func:`vlncl.io.check_id`."""
+    try:
+        text = p.read_text(encoding="utf-8")
+    except UnicodeDecodeError as e:
+        raise VlnclError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+    out = []
+    for n, line in enumerate(text.splitlines(), 1):
+        for tok in line.split():
+            out.append(check_id(tok, what, f"{p} line {n}"))
+    return out
+
+
 def read_scene_ids(scenes_dir: str | Path) -> list[str]:
-    """The scene ids listed in ``DIR/scenes.txt``."""
+    """The scene ids listed in ``DIR/scenes.txt`` (each checked: no separators, no '..', not absolute)."""
     p = Path(scenes_dir) / "scenes.txt"
     if not p.is_file():
         raise VlnclError(f"{p}: not found (is {scenes_dir} a scene-set folder made by 'vlncl build-scenes'?)")
-    return p.read_text().split()
+    return read_id_list(p, "scene id")
 
 
 def scene_dir(scenes_dir: str | Path, scene_id: str) -> Path:
