@@ -103,3 +103,37 @@ def test_report_split_field_cannot_write_outside(tmp_path, capsys):
     rc, err = _cli(["report", str(run), "--out", str(out)], capsys)
     assert rc == 2 and "split (field 'split') '../../escaped'" in err, err
     assert not list(tmp_path.rglob("*.png")) and not out.exists()
+
+
+# --------------------------------------------------------------------------- outputs that are not the command's own
+
+
+def test_make_episodes_keeps_what_it_did_not_write(tmp_path, tiny_dir, capsys):
+    out = tmp_path / "mine"
+    out.mkdir()
+    (out / "notes.txt").write_text("my notes")
+    rc, err = _cli(["make-episodes", "--scenes", str(tiny_dir), "--out", str(out), "-q"], capsys)
+    assert rc == 2 and "holds 1 entry that make-episodes did not write (e.g. 'notes.txt')" in err, err
+    assert (out / "notes.txt").read_text() == "my notes" and sorted(p.name for p in out.iterdir()) == ["notes.txt"]
+    f = tmp_path / "a-file"
+    f.write_text("keep")
+    rc, err = _cli(["make-episodes", "--scenes", str(tiny_dir), "--out", str(f), "-q"], capsys)
+    assert rc == 2 and "is a file" in err and f.read_text() == "keep"
+    # its own folder is rewritten in place
+    ok = tmp_path / "episodes"
+    assert _cli(["make-episodes", "--scenes", str(tiny_dir), "--out", str(ok), "-q"], capsys)[0] == 0
+    assert _cli(["make-episodes", "--scenes", str(tiny_dir), "--out", str(ok), "--seed", "3", "-q"], capsys)[0] == 0
+
+
+def test_build_scenes_keeps_what_it_did_not_write(tmp_path, capsys):
+    out = tmp_path / "photos"
+    out.mkdir()
+    (out / "tiny00").mkdir()
+    (out / "tiny00" / "holiday.jpg").write_bytes(b"\xff\xd8")
+    (out / "readme.md").write_text("mine")
+    rc, err = _cli(["build-scenes", "--set", "tiny", "--out", str(out), "-q"], capsys)
+    assert rc == 2 and "build-scenes did not write (e.g. 'readme.md')" in err, err
+    assert (out / "tiny00" / "holiday.jpg").read_bytes() == b"\xff\xd8" and not (out / "scenes.txt").exists()
+    (out / "readme.md").unlink()  # a folder named like a scene that is not one is not replaced either
+    rc, err = _cli(["build-scenes", "--set", "tiny", "--out", str(out), "-q"], capsys)
+    assert rc == 2 and "(e.g. 'tiny00')" in err and (out / "tiny00" / "holiday.jpg").is_file()

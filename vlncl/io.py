@@ -39,6 +39,22 @@ def check_id(value, what: str, source: str) -> str:
     return value
 
 
+def refuse_foreign(out: str | os.PathLike, command: str, own) -> None:
+    """Refuse an output folder that is a file, or that holds anything ``command`` did not write.
+
+    ``own(path) -> bool`` says whether an entry of the folder is the command's own output. Called
+    before the first write, so a refused command has changed nothing.
+    """
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise VlnclError(f"{out}: is a file; {command} --out wants a folder (its own, or a new one)")
+    if out.is_dir():
+        foreign = [p.name for p in sorted(out.iterdir()) if not own(p)]
+        if foreign:
+            raise VlnclError(f"{out}: holds {len(foreign)} entr{'y' if len(foreign) == 1 else 'ies'} that {command} did not "
+                             f"write (e.g. {foreign[0]!r}); refusing to replace them: choose another --out")
+
+
 def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)

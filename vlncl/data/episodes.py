@@ -96,8 +96,12 @@ def make_episode(scan: str, path: list[str], graph: nx.Graph, idx: SceneIndex, r
 
 def make_episodes(scenes_dir: str | Path, out: str | Path, cfg: EpisodeConfig | None = None, progress: bool = True) -> Path:
     """Write ``out/R2R_{split}.json``, ``out/vocab.txt`` and ``out/episodes.json`` (the config) for a scene set."""
+    from ..io import refuse_foreign
+
     cfg = cfg or EpisodeConfig()
     scenes_dir, out = Path(scenes_dir), Path(out)
+    own = {*(f"R2R_{sp}.json" for sp in SPLITS), "vocab.txt", "episodes.json", "stats.png"}
+    refuse_foreign(out, "make-episodes", lambda p: p.name in own)
     manifest = scenes_dir / "scene_set.json"
     if not manifest.is_file():
         raise VlnclError(f"{manifest}: not found; make-episodes needs a scene set built by 'vlncl build-scenes --set'")

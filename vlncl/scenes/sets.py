@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import VlnclError
-from ..io import atomic_write_json, atomic_write_text, dumps_json, staging_dir
+from ..io import atomic_write_json, atomic_write_text, dumps_json, refuse_foreign, staging_dir
 from .builder import HouseParams, build_house
 
 SPLITS = ("seen", "val_unseen", "test_unseen")
@@ -153,6 +153,14 @@ def build_set(name: str, out: str | Path, seed: int | None = None, workers: int 
     seed = s.seed if seed is None else int(seed)
     out = Path(out)
     manifest = out / "scene_set.json"
+    ids = set(s.scene_ids())
+
+    def own(p: Path) -> bool:  # the set's files, its scene folders, and staging folders a killed build left
+        scene = p.is_dir() and p.name in ids and ((p / "scene.xml").is_file() or not any(p.iterdir()))
+        return p.name in ("scenes.txt", "scene_set.json") or scene or (
+            p.name.startswith(".") and p.name.endswith((".partial", ".old")))
+
+    refuse_foreign(out, "build-scenes", own)
     splits = s.splits(seed)
     info = {"name": s.name, "version": s.version, "seed": seed, "splits": splits, "scenes": s.scene_ids()}
     if manifest.is_file():
