@@ -137,3 +137,23 @@ def test_build_scenes_keeps_what_it_did_not_write(tmp_path, capsys):
     (out / "readme.md").unlink()  # a folder named like a scene that is not one is not replaced either
     rc, err = _cli(["build-scenes", "--set", "tiny", "--out", str(out), "-q"], capsys)
     assert rc == 2 and "(e.g. 'tiny00')" in err and (out / "tiny00" / "holiday.jpg").is_file()
+
+
+def test_render_features_refuses_a_folder_or_a_foreign_file_before_rendering(tmp_path, tiny_dir, capsys):
+    d = tmp_path / "a-folder"
+    d.mkdir()
+    args = ["render-features", "--scenes", str(tiny_dir), "--resolution", "32", "--workers", "0", "-q", "--out"]
+    rc, err = _cli(args + [str(d)], capsys)
+    assert rc == 2 and "is a folder" in err, err
+    f = tmp_path / "notes.h5"
+    f.write_text("not HDF5")
+    rc, err = _cli(args + [str(f)], capsys)
+    assert rc == 2 and "not an HDF5 feature store" in err and f.read_text() == "not HDF5"
+    import h5py
+
+    g = tmp_path / "other.h5"
+    with h5py.File(g, "w") as h:
+        h["x"] = [1, 2, 3]
+    rc, err = _cli(args + [str(g)], capsys)
+    assert rc == 2 and "did not write" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a-folder", "notes.h5", "other.h5"]  # no parts left behind

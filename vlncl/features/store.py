@@ -150,15 +150,24 @@ class StoreWriter:
         self.parts = self.path.parent / f".{self.path.name}.parts"
         self._seq = 0
         self.done: set[str] = set()
-        self.path.parent.mkdir(parents=True, exist_ok=True)
+        if self.path.exists() and not self.path.is_file():
+            raise VlnclError(f"{self.path}: is a folder; --out wants a feature store file (.h5)")
         if self.path.is_file():
-            old = read_settings(self.path)
+            try:
+                old = read_settings(self.path)
+            except OSError:
+                raise VlnclError(f"{self.path}: exists and is not an HDF5 feature store; refusing to replace it "
+                                 "(choose another --out)") from None
+            if "encoder" not in old or "complete" not in old:
+                raise VlnclError(f"{self.path}: an HDF5 file that render-features did not write; refusing to add to it "
+                                 "(choose another --out)")
             diff = _diff(old, self.settings)
             if diff:
                 raise VlnclError(f"{self.path}: exists with other settings; refusing to mix ({'; '.join(diff)}). "
                                  "Choose another --out or delete it.")
             with _h5py().File(self.path, "r") as f:
                 self.done |= set(f.keys())
+        self.path.parent.mkdir(parents=True, exist_ok=True)
         meta = self.parts / "settings.json"
         if self.parts.is_dir():
             if meta.is_file():
