@@ -24,6 +24,11 @@ def test_train_evaluate_random_and_trajectory_map(tmp_path, capsys):
     assert set(res["metrics"]) == {"tl", "ne", "sr", "osr", "spl", "ndtw", "sdtw", "cls"}
     t0 = res["trajectories"][0]
     assert t0["instr_id"].count("_") == 1 and all(len(step) == 3 for step in t0["trajectory"])
+    # Resuming with another model config is refused before config.json is touched.
+    before = (wd / "runs" / "base-tiny-seed0" / "config.json").read_bytes()
+    assert main(["train-base", "--preset", "tiny", "--workdir", str(wd), "--iterations", "6", "-q", "--set", "hidden=32"]) == 2
+    assert "made with another model config (hidden: checkpoint 64, expected 32" in capsys.readouterr().err
+    assert (wd / "runs" / "base-tiny-seed0" / "config.json").read_bytes() == before
     rnd = tmp_path / "random.json"
     assert main(["evaluate", "--checkpoint", "random", "--split", "val_seen", "--preset", "tiny", "--workdir", str(wd),
                  "--out", str(rnd), "-q"]) == 0

@@ -146,6 +146,10 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
     eps = {sp: load_episodes(inp.data / f"R2R_{sp}.json", env.graphs) for sp in ("train", "val_seen", "val_unseen")}
     out = Path(out)
     check_same_inputs(out, inp)  # resuming another run's checkpoint would mix two datasets
+    if out.is_file():  # a resumed checkpoint must match the model config before config.json is rewritten
+        from .trainer import load_checkpoint
+
+        load_checkpoint(out, mcfg)
     out.parent.mkdir(parents=True, exist_ok=True)
     write_json(out.parent / "config.json", {"train": json.loads(json.dumps(asdict(tcfg))), "model": asdict(mcfg),
                                              "inputs": resolved(inp), "preset": preset})
