@@ -8,10 +8,12 @@ from __future__ import annotations
 
 import argparse
 import logging
+import math
 import sys
 from pathlib import Path
 
 from .errors import VlnclError
+from .values import count, real
 
 DEFAULT_WORKDIR = "vlncl-work"
 
@@ -34,7 +36,7 @@ def _add_input_paths(p: argparse.ArgumentParser) -> None:
 def _add_agent_inputs(p: argparse.ArgumentParser) -> None:
     """The inputs train-base and evaluate share."""
     _add_input_paths(p)
-    p.add_argument("--seed", type=int, default=0, help="seed (training; and the default episode folder's)")
+    p.add_argument("--seed", type=count(0), default=0, help="seed (training; and the default episode folder's)")
     p.add_argument("--observations", default="store", choices=["store", "live"], help="features from the store or rendered live")
 
 
@@ -257,9 +259,14 @@ def _parse_sets(pairs: list[str]) -> dict:
             raise VlnclError(f"--set {p!r}: expected key=value, e.g. --set beta=0.3")
         k, v = p.split("=", 1)
         try:
-            out[k.strip()] = json.loads(v)
+            val = json.loads(v, parse_constant=lambda c: float(c))  # NaN and Infinity parse, to be refused below
         except json.JSONDecodeError:
-            out[k.strip()] = v
+            val = v
+        if isinstance(val, float) and not math.isfinite(val):
+            raise VlnclError(f"--set {p!r}: expected a finite number")
+        if isinstance(val, (list, dict)) or val is None:
+            raise VlnclError(f"--set {p!r}: expected a number, true/false or a word")
+        out[k.strip()] = val
     return out
 
 
@@ -270,10 +277,20 @@ def _params_by_method(methods: list[str], params: dict) -> dict[str, dict]:
     several, each method gets the keys it has, and a key no chosen method has is an error.
     """
     from .continual import get_strategy
+    from .values import check_setting
 
-    if len(methods) == 1:
-        return {methods[0]: params}
     classes = {m: get_strategy(m) for m in methods}
+    for k, v in params.items():  # type, range and finiteness, before anything is built
+        for m, c in classes.items():
+            if k in c.defaults:
+                check_setting(k, v, c.defaults[k], f"--set (method {m})")
+    if len(methods) == 1:
+        c = classes[methods[0]]
+        unknown = sorted(set(params) - set(c.defaults))
+        if unknown:
+            raise VlnclError(f"strategy {methods[0]!r} has no parameter {', '.join(unknown)} "
+                             f"(its parameters: {', '.join(sorted(c.defaults)) or 'none'})")
+        return {methods[0]: params}
     orphan = [k for k in params if not any(k in c.defaults for c in classes.values())]
     if orphan:
         raise VlnclError(f"--set {', '.join(orphan)}: no chosen method has such a parameter")
@@ -354,8 +371,15 @@ def cmd_check_scenes(a: argparse.Namespace) -> int:
     return 1 if bad else 0
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors: ``vlncl: error: ...`` and exit status 2, like every other expected mistake."""
+
+    def error(self, message: str):
+        self.exit(2, f"vlncl: error: {self.prog}: {message} (see '{self.prog} --help')\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="vlncl", description="Vision-Language Navigation with Continual Learning on rendered scenes.")
+    p = _Parser(prog="vlncl", description="Vision-Language Navigation with Continual Learning on rendered scenes.")
     from . import __version__
 
     p.add_argument("--version", action="version", version=f"vlncl {__version__}")
@@ -366,12 +390,12 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--set", help="scene set name: tiny (tiny-v2), default (default-v3), or an earlier version kept buildable: "
                    "tiny-v1, default-v2, default-v1 (default: default)")
     b.add_argument("--out", help="output folder (default: WORKDIR/scenes/<version>-seed<N>)")
-    b.add_argument("--seed", type=int, help="set seed (default: the set's own, 0)")
-    b.add_argument("--workers", type=int, default=0, help="parallel build processes (default: 1)")
+    b.add_argument("--seed", type=count(0), help="set seed (default: the set's own, 0)")
+    b.add_argument("--workers", type=count(0, 64), default=0, help="parallel build processes (default: 1)")
     b.add_argument("--from-mesh", metavar="FILE", help="a mesh trimesh loads (OBJ, GLB, PLY)")
     b.add_argument("--scene-id", help="id of the scene made from --from-mesh")
     b.add_argument("--up", default="z", choices=["z", "y"], help="the mesh's up axis (default: z)")
-    b.add_argument("--scale", type=float, default=1.0, help="multiply mesh coordinates by this to get metres")
+    b.add_argument("--scale", type=real(0.0, 1000.0, low_open=True), default=1.0, help="multiply mesh coordinates by this to get metres")
     _add_common(b)
     b.set_defaults(func=cmd_build_scenes)
 
@@ -392,8 +416,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--scene", required=True, help="scene id")
     r.add_argument("--viewpoint", help="viewpoint id (default: the scene's first room viewpoint)")
     r.add_argument("--out", required=True, help="output PNG")
-    r.add_argument("--resolution", type=int, default=256, help="pixels per view side (default 256)")
-    r.add_argument("--vfov", type=float, default=60.0, help="vertical field of view, degrees (default 60)")
+    r.add_argument("--resolution", type=count(8, 1024), default=256, help="pixels per view side (default 256)")
+    r.add_argument("--vfov", type=real(1.0, 170.0), default=60.0, help="vertical field of view, degrees (default 60)")
     r.add_argument("--depth", action="store_true", help="add a depth grid below the RGB grid")
     _add_common(r)
     r.set_defaults(func=cmd_render_panorama)
@@ -404,12 +428,12 @@ def build_parser() -> argparse.ArgumentParser:
                                    "Resumable and crash-safe; --shard splits the work across machines.")
     f.add_argument("--scenes", help="scene-set folder (default: the preset's set, built if missing)")
     f.add_argument("--out", help="output .h5 (default: WORKDIR/features/<set>-<encoder>-r<R>-fov<V>.h5)")
-    f.add_argument("--resolution", type=int, help="pixels per view side (default: the preset's: tiny 64, default 128, paper 224)")
-    f.add_argument("--vfov", type=float, help="vertical field of view in degrees (default 60)")
+    f.add_argument("--resolution", type=count(8, 1024), help="pixels per view side (default: the preset's: tiny 64, default 128, paper 224)")
+    f.add_argument("--vfov", type=real(1.0, 170.0), help="vertical field of view in degrees (default 60)")
     f.add_argument("--encoder", default="efficientnet-lite0", help="encoder name (default efficientnet-lite0)")
     f.add_argument("--encoder-backend", default="auto", choices=["auto", "torch", "onnxruntime"],
                    help="auto: ONNX Runtime on a CPU, torch on a GPU")
-    f.add_argument("--workers", type=int, default=2, help="render processes, each with its own GL context (0: render in-process; default 2)")
+    f.add_argument("--workers", type=count(0, 64), default=2, help="render processes, each with its own GL context (0: render in-process; default 2)")
     f.add_argument("--shard", help="I/N: take every N-th viewpoint starting at I")
     _add_common(f, preset=True)
     f.set_defaults(func=cmd_render_features)
@@ -426,10 +450,10 @@ def build_parser() -> argparse.ArgumentParser:
                                    "per path, and write DATA/R2R_<split>.json plus the train vocabulary.")
     e.add_argument("--scenes", help="scene-set folder (default: the preset's set, built if missing)")
     e.add_argument("--out", help="output folder DATA (default: WORKDIR/data/<scenes>-<preset>-seed<N>)")
-    e.add_argument("--seed", type=int, default=0, help="episode seed (default 0)")
-    e.add_argument("--train-per-scene", type=int, help="train paths per seen scene (default 60; tiny 30)")
-    e.add_argument("--val-seen-per-scene", type=int, help="val_seen paths per seen scene (default 12; tiny 8)")
-    e.add_argument("--unseen-per-scene", type=int, help="paths per val_unseen / test_unseen scene (default 40; tiny 20)")
+    e.add_argument("--seed", type=count(0), default=0, help="episode seed (default 0)")
+    e.add_argument("--train-per-scene", type=count(1), help="train paths per seen scene (default 60; tiny 30)")
+    e.add_argument("--val-seen-per-scene", type=count(1), help="val_seen paths per seen scene (default 12; tiny 8)")
+    e.add_argument("--unseen-per-scene", type=count(1), help="paths per val_unseen / test_unseen scene (default 40; tiny 20)")
     _add_common(e, preset=True)
     e.set_defaults(func=cmd_make_episodes)
 
@@ -446,7 +470,7 @@ def build_parser() -> argparse.ArgumentParser:
                                    "missing for the preset (scenes, features, episodes) under --workdir first.")
     _add_agent_inputs(t)
     t.add_argument("--out", help="checkpoint (default: WORKDIR/runs/base-<preset>-seed<N>/model.pt); resumes if it exists")
-    t.add_argument("--iterations", type=int, help="optimiser steps (default: the preset's)")
+    t.add_argument("--iterations", type=count(1), help="optimiser steps (default: the preset's)")
     t.add_argument("--frame", choices=["world", "start"], help="frame of history positions and the target grid "
                    "(default: the preset's, world; see ModelConfig.frame)")
     t.add_argument("--blind", action="store_true", help="blank the instruction (the instruction-blind baseline)")
@@ -473,12 +497,12 @@ def build_parser() -> argparse.ArgumentParser:
                     help="which split's scenes are the task domains (default: val_unseen)")
     rc.add_argument("--method", default="dual-sr", help="strategy name (default: dual-sr)")
     rc.add_argument("--methods", help="comma-separated strategies, or 'all' (overrides --method)")
-    rc.add_argument("--seeds", type=int, default=1, help="how many seeds, from --seed up (default: 1)")
-    rc.add_argument("--seed", type=int, default=0, help="first seed: domain order, batches, memories")
+    rc.add_argument("--seeds", type=count(1, 1000), default=1, help="how many seeds, from --seed up (default: 1)")
+    rc.add_argument("--seed", type=count(0), default=0, help="first seed: domain order, batches, memories")
     rc.add_argument("--out", help="run folder (default: WORKDIR/runs/cl-<preset>-<split>-<method>-seed<N>)")
     rc.add_argument("--base", help="base checkpoint (default: WORKDIR/runs/base-<preset>-seed0/model.pt, trained if missing)")
-    rc.add_argument("--iterations", type=int, help="iterations per domain (default: the preset's)")
-    rc.add_argument("--eval-paths", type=int, help="held-out paths scored per domain after each domain "
+    rc.add_argument("--iterations", type=count(1), help="iterations per domain (default: the preset's)")
+    rc.add_argument("--eval-paths", type=count(0), help="held-out paths scored per domain after each domain "
                     "(default 0 = all; a cap keeps the 46-48-domain seen splits affordable on a CPU)")
     rc.add_argument("--set", action="append", metavar="KEY=VALUE", help="a strategy parameter, e.g. --set beta=0.3 (repeatable)")
     _add_input_paths(rc)

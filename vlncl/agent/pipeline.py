@@ -89,6 +89,11 @@ def resolved(inp: Inputs) -> dict:
     return {k: str(v) for k, v in asdict(inp).items()}
 
 
+# Settings that must be above 0 (a model with no heads, or a run of 0 iterations, is not a run).
+POSITIVE = {"hidden", "heads", "cross_layers", "max_text", "max_steps", "grid", "grid_spacing", "iterations",
+            "batch_size", "lr", "eval_every", "ckpt_every", "max_actions"}
+
+
 def split_overrides(sets: dict) -> tuple[dict, dict, dict]:
     """Route ``--set`` keys of train-base to the model, training and loss-weight configs.
 
@@ -102,9 +107,12 @@ def split_overrides(sets: dict) -> tuple[dict, dict, dict]:
     from .rollout import LossWeights
     from .trainer import TrainConfig
 
+    from ..values import check_setting
+
     derived = {"vocab_size", "feat_dim", "seed", "blind", "weights"}
-    known = {g: [f.name for f in fields(c) if f.name not in derived]
-             for g, c in (("model", ModelConfig), ("train", TrainConfig), ("weights", LossWeights))}
+    classes = (("model", ModelConfig), ("train", TrainConfig), ("weights", LossWeights))
+    known = {g: [f.name for f in fields(c) if f.name not in derived] for g, c in classes}
+    defaults = {g: {f.name: f.default for f in fields(c) if f.name not in derived} for g, c in classes}
     out: dict[str, dict] = {g: {} for g in known}
     for key, value in sets.items():
         group, _, name = key.rpartition(".")
@@ -113,6 +121,11 @@ def split_overrides(sets: dict) -> tuple[dict, dict, dict]:
             why = f"is in {' and '.join(groups)}; prefix it" if len(groups) > 1 else "is not a setting"
             listing = "; ".join(f"{g}.{{{', '.join(n)}}}" for g, n in known.items())
             raise VlnclError(f"--set {key}: {why} (settable: {listing})")
+        value = check_setting(f"{groups[0]}.{name}", value, defaults[groups[0]][name])
+        if name in POSITIVE and not value > 0:
+            raise VlnclError(f"--set {key}={value!r}: expected a number above 0")
+        if name == "frame" and value not in ("world", "start"):
+            raise VlnclError(f"--set {key}={value!r}: expected 'world' or 'start'")
         out[groups[0]][name] = value
     return out["model"], out["train"], out["weights"]
 

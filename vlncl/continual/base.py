@@ -164,10 +164,10 @@ class Strategy:
         pinned = sorted(set(params or {}) & set(self.fixed))
         if pinned:
             raise VlnclError(f"strategy {self.name!r} fixes {', '.join(pinned)} (it is an ablation); use the full method to change it")
-        self.p = {**self.defaults, **(params or {})}
-        for k, v in self.p.items():
-            if not isinstance(v, type(self.defaults[k])) and not (isinstance(self.defaults[k], float) and isinstance(v, int)):
-                raise VlnclError(f"strategy {self.name!r}: parameter {k} must be a {type(self.defaults[k]).__name__}, got {v!r}")
+        from ..values import check_setting
+
+        self.p = {**self.defaults, **{k: check_setting(k, v, self.defaults[k], f"strategy {self.name!r}: --set")
+                                      for k, v in (params or {}).items()}}
 
     # ------------------------------------------------------------------ hooks
     def before_domain(self, j: int, rng: np.random.Generator) -> None:

@@ -1,0 +1,74 @@
+"""Every number a user can give is checked: one line ``vlncl: error: ...``, exit status 2, no traceback, nothing written.
+
+The table covers every numeric option of every command and the ``--set`` values of train-base and
+run-continual (type, range, finiteness). All of these fail before any input is read or built.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from vlncl.cli import main
+
+BAD = [
+    # (arguments, what the message must name)
+    (["build-scenes", "--set", "tiny", "--workers", "-1"], "--workers"),
+    (["build-scenes", "--set", "tiny", "--workers", "two"], "--workers"),
+    (["build-scenes", "--set", "tiny", "--seed", "-3"], "--seed"),
+    (["build-scenes", "--from-mesh", "m.obj", "--scene-id", "m", "--scale", "0"], "--scale"),
+    (["build-scenes", "--from-mesh", "m.obj", "--scene-id", "m", "--scale", "nan"], "--scale"),
+    (["build-scenes", "--from-mesh", "m.obj", "--scene-id", "m", "--scale", "inf"], "--scale"),
+    (["render-panorama", "--scenes", "S", "--scene", "x", "--out", "p.png", "--resolution", "0"], "--resolution"),
+    (["render-panorama", "--scenes", "S", "--scene", "x", "--out", "p.png", "--resolution", "100000"], "--resolution"),
+    (["render-panorama", "--scenes", "S", "--scene", "x", "--out", "p.png", "--vfov", "-inf"], "--vfov"),
+    (["render-features", "--resolution", "-64"], "--resolution"),
+    (["render-features", "--resolution", "12.5"], "--resolution"),
+    (["render-features", "--vfov", "200"], "--vfov"),
+    (["render-features", "--vfov", "NaN"], "--vfov"),
+    (["render-features", "--workers", "-2"], "--workers"),
+    (["make-episodes", "--seed", "-1"], "--seed"),
+    (["make-episodes", "--train-per-scene", "0"], "--train-per-scene"),
+    (["make-episodes", "--val-seen-per-scene", "-5"], "--val-seen-per-scene"),
+    (["make-episodes", "--unseen-per-scene", "x"], "--unseen-per-scene"),
+    (["train-base", "--iterations", "0"], "--iterations"),
+    (["train-base", "--iterations", "1e9x"], "--iterations"),
+    (["train-base", "--seed", "-1"], "--seed"),
+    (["train-base", "--set", "train.lr=NaN"], "train.lr"),
+    (["train-base", "--set", "train.lr=Infinity"], "train.lr"),
+    (["train-base", "--set", "train.lr=-0.001"], "train.lr"),
+    (["train-base", "--set", "lr=0"], "lr"),
+    (["train-base", "--set", "hidden=12.5"], "hidden"),
+    (["train-base", "--set", "heads=0"], "heads"),
+    (["train-base", "--set", "dropout=1.5"], "dropout"),
+    (["train-base", "--set", "dropout=true"], "dropout"),
+    (["train-base", "--set", "batch_size=[1,2]"], "batch_size"),
+    (["train-base", "--set", "frame=sideways"], "frame"),
+    (["train-base", "--set", "weights.rl=null"], "weights.rl"),
+    (["evaluate", "--checkpoint", "random", "--out", "e.json", "--seed", "-4"], "--seed"),
+    (["run-continual", "--seeds", "0"], "--seeds"),
+    (["run-continual", "--seeds", "-2"], "--seeds"),
+    (["run-continual", "--seed", "-1"], "--seed"),
+    (["run-continual", "--iterations", "0"], "--iterations"),
+    (["run-continual", "--eval-paths", "-1"], "--eval-paths"),
+    (["run-continual", "--method", "dual-sr", "--set", "beta=nan"], "beta"),
+    (["run-continual", "--method", "dual-sr", "--set", "beta=-0.5"], "beta"),
+    (["run-continual", "--method", "dual-sr", "--set", "beta=true"], "beta"),
+    (["run-continual", "--method", "ewc", "--set", "fisher_batches=2.5"], "fisher_batches"),
+    (["nosuch-command"], "invalid choice"),
+]
+
+
+@pytest.mark.parametrize("args, names", BAD, ids=[" ".join(a) for a, _ in BAD])
+def test_bad_number(args, names, tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    args = args + (["--workdir", str(tmp_path / "w")] if args[0] in ("render-features", "train-base", "evaluate", "run-continual") else [])
+    try:
+        rc = main(args)
+    except SystemExit as e:  # argparse refuses at parse time
+        rc = e.code
+    err = capsys.readouterr().err
+    lines = err.strip().splitlines()
+    assert rc == 2, err
+    assert len(lines) == 1 and lines[0].startswith("vlncl: error:") and names in lines[0], err
+    assert "Traceback" not in err
+    assert list(tmp_path.iterdir()) == [], "a refused command wrote something"
