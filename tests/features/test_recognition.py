@@ -2,7 +2,8 @@
 
 Aimed views of the wardrobes, toilets, sinks (vanity and kitchen), dining tables and bookshelves of the
 committed tiny set, rendered at the network's 224 px, must be named by an ImageNet equivalent in the
-top 5. The Swish-wired network with ImageNet mean/std (encoder version 1) scored 2 of 21 here.
+top 5. On tiny-v2 the right network names 22 of 22; the Swish-wired one with ImageNet mean/std
+(encoder version 1) names 0 of 22.
 """
 
 from __future__ import annotations
