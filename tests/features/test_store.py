@@ -135,3 +135,51 @@ def test_live_observations_agree_with_store(full_store, tiny_dir, encoder):
     finally:
         live.close()
         store.close()
+
+
+def _children(pid: int) -> list[int]:
+    out = []
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                fields = open(f"/proc/{d}/stat").read().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == pid:
+                out.append(int(d))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc"), reason="needs /proc")
+def test_killed_render_features_leaves_no_orphan_workers(tiny_dir, tmp_path):
+    """SIGKILL `vlncl render-features --workers 2` while it renders: its render workers exit within seconds."""
+    out = tmp_path / "orphans.h5"
+    cmd = [sys.executable, "-m", "vlncl.cli", "render-features", "--scenes", str(tiny_dir), "--out", str(out),
+           "--resolution", "64", "--workers", "2", "-q"]
+    p = subprocess.Popen(cmd, env=os.environ.copy(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    workers: list[int] = []
+    while time.time() < deadline and p.poll() is None:
+        # the spawn start method adds a resource tracker; the render workers are the other children
+        workers = [c for c in _children(p.pid) if "resource_tracker" not in open(f"/proc/{c}/cmdline").read()]
+        if len(workers) >= 2 and list((tmp_path / ".orphans.h5.parts").glob("part-*.h5")):
+            break
+        time.sleep(0.05)
+    assert p.poll() is None and len(workers) >= 2, "render-features finished before it could be killed"
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    deadline = time.time() + 20
+    while time.time() < deadline and any(_alive(w) for w in workers):
+        time.sleep(0.1)
+    left = [w for w in workers if _alive(w)]
+    for w in left:
+        os.kill(w, signal.SIGKILL)
+    assert left == [], f"render workers {left} outlived their parent"
