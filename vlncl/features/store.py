@@ -70,12 +70,11 @@ def current_versions(settings: dict) -> dict:
     if not str(settings.get("renderer", "")).startswith("mujoco-"):
         return {}
     from ..sim.render import RENDERER_VERSION
-    from .encoders import _ENCODERS
+    from .encoders import encoder_names, get_encoder_spec
 
     want = {"renderer_version": RENDERER_VERSION}
-    spec = _ENCODERS.get(str(settings.get("encoder")))
-    if spec is not None:
-        want["encoder_version"] = spec.version
+    if settings.get("encoder") in encoder_names():
+        want["encoder_version"] = get_encoder_spec(settings["encoder"]).version
     return want
 
 

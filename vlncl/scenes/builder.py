@@ -102,7 +102,12 @@ def _write_geometry(out: Path, scene_id: str, house: House, floors, walls, place
         if finish is not None and finish.texture is not None:
             tex = f"{name}.png"
             atomic_write_bytes(out / "textures" / tex, encode_png(finish.texture))
-        spec, shin = (finish.specular, finish.shininess) if finish else (0.1, 0.2) if specular is None else (specular, 0.6)
+        if finish is not None:
+            spec, shin = finish.specular, finish.shininess
+        elif specular is not None:  # a glossy furniture part
+            spec, shin = specular, 0.6
+        else:
+            spec, shin = 0.1, 0.2
         materials.append(MjMaterial(f"mat_{name}", tuple(rgba), tex, spec, shin, emission))
         geoms.append(MjGeom(name, f"{name}.obj", f"mat_{name}", group))
 
@@ -182,13 +187,17 @@ def build_house(params: HouseParams, out: Path, meta: dict | None = None, max_at
     return scene
 
 
+def _plan_rng(seed: int, stream: int, attempt: int, plan: int) -> np.random.Generator:
+    """The stream of one furniture attempt on one floor plan; plan 0 keeps generator 1's (seed, stream, attempt)."""
+    return _rng(seed, stream, attempt) if plan == 0 else np.random.default_rng([seed, stream, attempt, plan])
+
+
 def _furnish_and_connect(params: HouseParams, out: Path, house: House, floors, walls, max_attempts: int, plan: int):
     """Furnish the house and sample its graph: ((graph, rooms, doors), placed), or None if no attempt works."""
     gen = params.generator
     for attempt in range(max_attempts):
         placed: list[F.Placed] = []
-        # Generator 1 draws from (seed, stream, attempt); plan 0 of generator 2 keeps those streams.
-        frn = _rng(params.seed, _FURNISH, attempt) if plan == 0 else np.random.default_rng([params.seed, _FURNISH, attempt, plan])
+        frn = _plan_rng(params.seed, _FURNISH, attempt, plan)
         try:
             for room in house.rooms:
                 placed += F.furnish_room(house, room, frn, generator=gen)
@@ -202,8 +211,7 @@ def _furnish_and_connect(params: HouseParams, out: Path, house: House, floors, w
         model, warns = compile_with_warnings(out / "scene.xml")
         if warns:
             raise RuntimeError(f"{params.scene_id}: MuJoCo compile warnings: {warns}")
-        vrng = _rng(params.seed, _VIEWPOINTS, attempt) if plan == 0 else np.random.default_rng([params.seed, _VIEWPOINTS, attempt, plan])
-        result = _viewpoints(house, placed, model, vrng)
+        result = _viewpoints(house, placed, model, _plan_rng(params.seed, _VIEWPOINTS, attempt, plan))
         if result is not None:
             return result, placed
     return None

@@ -208,11 +208,10 @@ class PanoramaRenderer:
         flags[seg] = flags[idc] = 1
         try:
             self._draw("render_segmentation", position, heading, elevation)
-            buf = np.empty((self.resolution, self.resolution, 3), np.uint8)
-            mj.mjr_readPixels(buf, None, self._rect, self._con)
+            mj.mjr_readPixels(self._rgb_buf, None, self._rect, self._con)
         finally:
             flags[seg], flags[idc] = old
-        ids = buf.astype(np.int64)
+        ids = self._rgb_buf.astype(np.int64)
         segid = np.flipud(ids[..., 0] + (ids[..., 1] << 8) + (ids[..., 2] << 16))
         segid[segid >= len(self._seg_to_geom)] = 0
         return self._seg_to_geom[segid]
