@@ -1,33 +1,145 @@
 #!/usr/bin/env python
-"""Benchmark: training iterations/s, evaluation episodes/s, and the share of time spent in observation lookup.
+"""Benchmark: training iterations/s and evaluation episodes/s of the base agent, optionally against another commit.
 
-    python bench/bench_agent.py [--preset default] [--workdir vlncl-work] [--iterations 20]
+    python bench/bench_agent.py [--preset default] [--workdir vlncl-work] [--iterations 20] [--eval-episodes 192]
+                                [--against HEAD~1 [--rounds 2]] [--threads N] [--profile]
 
-Runs on the preset's feature store (built by train-base if missing). Observation
-lookup time is measured by timing every call of the provider's ``features``.
+Training: ``--iterations`` optimiser steps of a fresh model on the preset's train
+episodes (after 3 untimed warm-up steps, which fill the feature memo for both
+sides alike). Evaluation: greedy rollouts of the preset's base checkpoint
+(``runs/base-<preset>-seed0/model.pt``, made by train-base if missing) on the
+first ``--eval-episodes`` val_unseen instructions; its SR is printed too, and
+must agree between the two sides. ``--against REV`` runs the same measurement
+with REV's ``vlncl`` in the same run, alternating, and prints the ratios.
+``--profile`` breaks one run's time into the parts of a training iteration and
+an evaluation batch (cProfile, cumulative time of the named functions).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import sys
 import tempfile
 import time
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-class Timed:
-    """Wraps an observation provider and accumulates the seconds spent in ``features``."""
 
-    def __init__(self, inner):
-        self.inner, self.dim, self.seconds, self.calls = inner, inner.dim, 0.0, 0
+def _setup(a):
+    import torch
 
-    def features(self, scan, vp):
+    if a.threads:
+        torch.set_num_threads(a.threads)
+    from vlncl.agent.model import ModelConfig
+    from vlncl.agent.pipeline import PRESET_TRAIN, base_checkpoint_path, base_is_complete, build_env, prepare, train_base
+    from vlncl.data.r2r import load_episodes
+    from vlncl.data.tokenizer import Tokenizer
+
+    inp = prepare(a.preset, a.workdir, progress=False)
+    base = base_checkpoint_path(a.workdir, a.preset)
+    if not base_is_complete(base, a.preset):
+        train_base(inp, a.preset, base, progress=True)
+    env = build_env(inp)
+    tok = Tokenizer.load(inp.data / "vocab.txt")
+    sizes = PRESET_TRAIN[a.preset]
+    mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim, **sizes["model"])
+    eps = {sp: load_episodes(inp.data / f"R2R_{sp}.json", env.graphs) for sp in ("train", "val_unseen")}
+    return env, tok, sizes, mcfg, eps, base
+
+
+def measure(a) -> dict:
+    import torch
+
+    import vlncl
+    from vlncl.agent.model import ModelConfig, Navigator
+    from vlncl.agent.rollout import Batcher
+    from vlncl.agent.trainer import TrainConfig, evaluate, load_checkpoint, train
+
+    env, tok, sizes, mcfg, eps, base = _setup(a)
+    cfg = lambda n: TrainConfig(**{**sizes["train"], "iterations": n, "eval_every": 10**9, "ckpt_every": 10**9})  # noqa: E731
+    with tempfile.TemporaryDirectory() as d:
+        train(mcfg, cfg(3), env, tok, eps["train"], Path(d) / "warm.pt", progress=False)
         t = time.perf_counter()
-        f = self.inner.features(scan, vp)
-        self.seconds += time.perf_counter() - t
-        self.calls += 1
-        return f
+        train(mcfg, cfg(a.iterations), env, tok, eps["train"], Path(d) / "ck.pt", progress=False)
+        train_s = time.perf_counter() - t
+    st = load_checkpoint(base)
+    model = Navigator(ModelConfig(**st["model_config"]))
+    model.load_state_dict(st["model"])
+    batcher = Batcher(env, model.cfg.feat_dim)
+    evaluate(model, env, batcher, tok, eps["val_unseen"], limit=32)  # warm-up
+    t = time.perf_counter()
+    m, _ = evaluate(model, env, batcher, tok, eps["val_unseen"], limit=a.eval_episodes)
+    eval_s = time.perf_counter() - t
+    return {"vlncl": str(Path(vlncl.__file__).parent.parent), "threads": torch.get_num_threads(),
+            "train_s_per_it": round(train_s / a.iterations, 4), "eval_episodes_per_s": round(a.eval_episodes / eval_s, 2),
+            "eval_sr": round(m["sr"], 3)}
+
+
+PARTS = {  # part -> the functions whose cumulative time it is (old and new names; the largest counts)
+    "model": ["model.py:decide", "model.py:forward"],
+    "text": ["model.py:encode_text"],
+    "backward": ["_tensor.py:backward"],
+    "optim": ["optimizer.py:wrapper", "adamw.py:step"],
+    "clip": ["clip_grad.py:clip_grad_norm_"],
+    "obs": ["observations.py:features"],
+    "batcher": ["rollout.py:decision", "rollout.py:build"],
+    "collate": ["rollout.py:collate"],
+    "rollout": ["rollout.py:rollout"],
+}
+
+
+def _breakdown(cum: dict) -> list[tuple[str, float]]:
+    """Exclusive parts: the Batcher without the observation lookup it makes, the rollout without what it calls."""
+    v = {k: max(cum.get(n, 0.0) for n in names) for k, names in PARTS.items()}
+    batcher = v["batcher"] + v["collate"]
+    return [("model forward (tokens, transformer layers, heads)", v["model"]), ("instruction encoder", v["text"]),
+            ("backward", v["backward"]), ("optimiser step and gradient clipping", v["optim"] + v["clip"]),
+            ("observation lookup", v["obs"]), ("Batcher (candidates, history, padding)", batcher - v["obs"]),
+            ("rollout bookkeeping (teachers, env steps, losses)", v["rollout"] - v["model"] - v["text"] - batcher)]
+
+
+def profile(a) -> None:
+    import cProfile
+    import pstats
+
+    from vlncl.agent.model import ModelConfig, Navigator
+    from vlncl.agent.rollout import Batcher
+    from vlncl.agent.trainer import TrainConfig, evaluate, load_checkpoint, train
+
+    env, tok, sizes, mcfg, eps, base = _setup(a)
+    cfg = lambda n: TrainConfig(**{**sizes["train"], "iterations": n, "eval_every": 10**9, "ckpt_every": 10**9})  # noqa: E731
+    st = load_checkpoint(base)
+    model = Navigator(ModelConfig(**st["model_config"]))
+    model.load_state_dict(st["model"])
+    with tempfile.TemporaryDirectory() as d:
+        train(mcfg, cfg(3), env, tok, eps["train"], Path(d) / "warm.pt", progress=False)
+        evaluate(model, env, Batcher(env, model.cfg.feat_dim), tok, eps["val_unseen"], limit=32)
+        for what, fn in (("training iteration", lambda: train(mcfg, cfg(a.iterations), env, tok, eps["train"], Path(d) / "p.pt", progress=False)),
+                         ("evaluation batch of 16", lambda: evaluate(model, env, Batcher(env, model.cfg.feat_dim), tok, eps["val_unseen"], limit=a.eval_episodes))):
+            pr = cProfile.Profile()
+            t = time.perf_counter()
+            pr.enable()
+            fn()
+            pr.disable()
+            total = time.perf_counter() - t
+            per = a.iterations if what.startswith("training") else a.eval_episodes / 16
+            stats = pstats.Stats(pr).stats
+            cum = {}
+            for (file, _, name), (_, _, _, ct, _) in stats.items():
+                key = f"{Path(file).name}:{name}"
+                cum[key] = max(cum.get(key, 0.0), ct)  # the outermost of same-named functions (Navigator.forward, layer.forward)
+            import vlncl
+
+            print(f"\n{what} ({Path(vlncl.__file__).parent.parent}): {total / per * 1000:.0f} ms under cProfile")
+            print("| part | ms | share |\n|---|---|---|")
+            parts = _breakdown(cum)
+            for label, v in parts:
+                if v > 0:
+                    print(f"| {label} | {v / per * 1000:.0f} | {v / total:.0%} |")
+            rest = total - sum(v for _, v in parts)
+            print(f"| other (the training loop, batch drawing, logging) | {rest / per * 1000:.0f} | {rest / total:.0%} |")
 
 
 def main() -> None:
@@ -35,40 +147,42 @@ def main() -> None:
     ap.add_argument("--preset", default="default")
     ap.add_argument("--workdir", default="vlncl-work")
     ap.add_argument("--iterations", type=int, default=20)
-    ap.add_argument("--eval-episodes", type=int, default=96)
+    ap.add_argument("--eval-episodes", type=int, default=192)
+    ap.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's default)")
+    ap.add_argument("--against", help="also measure this commit, alternating with this checkout, and print the ratios")
+    ap.add_argument("--rounds", type=int, default=2)
+    ap.add_argument("--profile", action="store_true")
+    ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     a = ap.parse_args()
-    from vlncl.agent.model import ModelConfig
-    from vlncl.agent.pipeline import PRESET_TRAIN, build_env, prepare
-    from vlncl.agent.rollout import Batcher
-    from vlncl.agent.trainer import TrainConfig, evaluate, train
-    from vlncl.data.r2r import load_episodes
-    from vlncl.data.tokenizer import Tokenizer
+    if a.profile:
+        return profile(a)
+    if a.worker or not a.against:
+        print(json.dumps(measure(a)))
+        return
+    from against import commit_of, compare
 
-    inp = prepare(a.preset, a.workdir, progress=False)
-    env = build_env(inp)
-    env.obs = Timed(env.obs)
-    tok = Tokenizer.load(inp.data / "vocab.txt")
-    sizes = PRESET_TRAIN[a.preset]
-    mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim, **sizes["model"])
-    tcfg = TrainConfig(**{**sizes["train"], "iterations": a.iterations, "eval_every": 10**9, "ckpt_every": 10**9})
-    eps = load_episodes(inp.data / "R2R_train.json", env.graphs)
-    with tempfile.TemporaryDirectory() as d:
-        t = time.perf_counter()
-        r = train(mcfg, tcfg, env, tok, eps, Path(d) / "ck.pt", progress=False)
-        train_s = time.perf_counter() - t
-    obs_train = env.obs.seconds
-    env.obs.seconds = 0.0
-    val = load_episodes(inp.data / "R2R_val_unseen.json", env.graphs)
-    t = time.perf_counter()
-    evaluate(r["model"], env, Batcher(env, mcfg.feat_dim), tok, val, limit=a.eval_episodes)
-    eval_s = time.perf_counter() - t
-    print(json.dumps({
-        "preset": a.preset, "hidden": mcfg.hidden, "batch_size": tcfg.batch_size,
-        "train_iterations_per_s": round(a.iterations / train_s, 3),
-        "train_obs_lookup_share": round(obs_train / train_s, 3),
-        "eval_episodes_per_s": round(a.eval_episodes / eval_s, 2),
-        "eval_obs_lookup_share": round(env.obs.seconds / eval_s, 3),
-    }, indent=1))
+    args = [f"--preset={a.preset}", f"--workdir={Path(a.workdir).resolve()}", f"--iterations={a.iterations}",
+            f"--eval-episodes={a.eval_episodes}", f"--threads={a.threads}"]
+    mine, theirs = compare(__file__, a.against, args, a.rounds)
+    best = lambda rows, k, f: f(r[k] for r in rows)  # noqa: E731
+    tr_new, tr_old = best(mine, "train_s_per_it", min), best(theirs, "train_s_per_it", min)
+    ev_new, ev_old = best(mine, "eval_episodes_per_s", max), best(theirs, "eval_episodes_per_s", max)
+    print(json.dumps({"this": mine, a.against: theirs}))
+    print(f"\n{a.preset} preset, torch threads {mine[0]['threads']}, best of {a.rounds} alternating rounds; "
+          f"{a.against} = {commit_of(a.against)}, this = {commit_of('HEAD')}{' + changes' if _dirty() else ''}")
+    print(f"| measure | {a.against} | this | ratio |\n|---|---|---|---|")
+    print(f"| training s / iteration | {tr_old:.3f} | {tr_new:.3f} | {tr_old / tr_new:.2f}x |")
+    print(f"| evaluation episodes / s | {ev_old:.1f} | {ev_new:.1f} | {ev_new / ev_old:.2f}x |")
+    print(f"| evaluation SR ({a.eval_episodes} val_unseen instructions) | {theirs[0]['eval_sr']} | {mine[0]['eval_sr']} | |")
+
+
+def _dirty() -> bool:
+    import subprocess
+
+    from against import ROOT
+
+    return bool(subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True).stdout.strip())
 
 
 if __name__ == "__main__":

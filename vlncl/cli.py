@@ -26,6 +26,38 @@ def _add_common(p: argparse.ArgumentParser, preset: bool = False) -> None:
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bars or info logs")
 
 
+def _add_compute(p: argparse.ArgumentParser, what: str = "the model") -> None:
+    """--device and --threads, for the long commands."""
+    p.add_argument("--device", default="auto", help=f"torch device for {what}: cpu, cuda, cuda:N, or auto "
+                   "(cuda when torch sees one, else cpu; the default)")
+    p.add_argument("--threads", type=count(0), default=0, help="torch threads in this process (default 0: torch's "
+                   "default, one per core; on 2 cores, 2 threads train 1.4x faster than 1)")
+
+
+def _compute(a: argparse.Namespace) -> str:
+    """Apply --threads and resolve --device (an unusable device is an error naming what torch sees)."""
+    import torch
+
+    if a.threads:
+        torch.set_num_threads(a.threads)
+    dev = a.device
+    if dev == "auto":
+        return "cuda" if torch.cuda.is_available() else "cpu"
+    try:
+        d = torch.device(dev)
+    except RuntimeError:
+        raise VlnclError(f"--device {dev!r}: expected cpu, cuda, cuda:N or auto") from None
+    if d.type not in ("cpu", "cuda"):
+        raise VlnclError(f"--device {dev!r}: expected cpu, cuda, cuda:N or auto")
+    if d.type == "cuda":
+        n = torch.cuda.device_count() if torch.cuda.is_available() else 0
+        if n == 0:
+            raise VlnclError(f"--device {dev}: torch {torch.__version__} sees no CUDA device; use --device cpu")
+        if d.index is not None and d.index >= n:
+            raise VlnclError(f"--device {dev}: torch sees {n} CUDA device(s) (cuda:0..cuda:{n - 1})")
+    return str(d)
+
+
 def _add_input_paths(p: argparse.ArgumentParser) -> None:
     """Scenes, features and episodes; each defaults to the preset's, built if missing."""
     p.add_argument("--scenes", help="scene-set folder (default: the preset's)")
@@ -154,7 +186,7 @@ def cmd_render_features(a: argparse.Namespace) -> int:
         from .features.extract import list_jobs
 
         out = features_path(a.workdir, list_jobs(scenes)[1], a.encoder, res, vfov)
-    enc = Encoder(a.encoder, backend=a.encoder_backend)
+    enc = Encoder(a.encoder, backend=a.encoder_backend, device=_compute(a))
     summary = render_features(scenes, out, enc, resolution=res, vfov=vfov, workers=a.workers, shard=a.shard,
                               progress=not a.quiet)
     print(json.dumps(summary))
@@ -202,11 +234,12 @@ def cmd_train_base(a: argparse.Namespace) -> int:
 
     sets = _parse_sets(a.set)
     split_overrides(sets)  # a bad --set fails before anything is built
+    device = _compute(a)
     inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed, progress=not a.quiet,
                   need_features=a.observations == "store")
     out = Path(a.out) if a.out else base_checkpoint_path(a.workdir, a.preset, a.seed, a.blind)
     r = train_base(inp, a.preset, out, seed=a.seed, blind=a.blind, iterations=a.iterations,
-                   observations=a.observations, progress=not a.quiet, frame=a.frame, sets=sets)
+                   observations=a.observations, progress=not a.quiet, frame=a.frame, sets=sets, device=device)
     print(json.dumps({"checkpoint": str(out), "iterations": r["iterations"], "seconds": r["seconds"], "eval": r["eval"]}, indent=1))
     return 0
 
@@ -221,6 +254,7 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
     from .data.r2r import load_episodes
     from .data.tokenizer import Tokenizer
 
+    device = _compute(a)
     inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed, progress=not a.quiet,
                   need_features=a.observations == "store")
     if a.checkpoint == "random":
@@ -240,8 +274,10 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
         raise VlnclError(f"{a.checkpoint}: vocabulary of {mcfg.vocab_size} words, but {inp.data}/vocab.txt has {len(tok)}")
     model = Navigator(mcfg)
     model.load_state_dict(state["model"])
+    model.to(device)
     eps = load_episodes(inp.data / f"R2R_{a.split}.json", env.graphs)
-    metrics, traj = evaluate(model, env, Batcher(env, mcfg.feat_dim), tok, eps, blind=state["train_config"].get("blind", False))
+    metrics, traj = evaluate(model, env, Batcher(env, mcfg.feat_dim, device), tok, eps,
+                             blind=state["train_config"].get("blind", False))
     out = Path(a.out)
     write_json(out, {"split": a.split, "checkpoint": str(a.checkpoint), "observations": a.observations, "metrics": metrics,
                      "trajectories": traj})
@@ -320,14 +356,21 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
         if a.eval_paths < 0:
             raise VlnclError(f"--eval-paths must be >= 0 (0 = all), got {a.eval_paths}")
         cfg = replace(cfg, eval_paths=a.eval_paths)
+    device = _compute(a)
     t0 = time.perf_counter()
-    inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=0, progress=not a.quiet)
+    timings: dict[str, str] = {}
+    inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=0, progress=not a.quiet, timings=timings)
     base = Path(a.base) if a.base else base_checkpoint_path(a.workdir, a.preset)
     if not a.base:
         check_same_inputs(base, inp)
+    t = time.perf_counter()
     if not a.base and not base_is_complete(base, a.preset):
         print(f"no finished base checkpoint at {base}; training it first (vlncl train-base)", file=sys.stderr)
-        train_base(inp, a.preset, base, progress=not a.quiet)
+        train_base(inp, a.preset, base, progress=not a.quiet, device=device)
+        timings["base agent"] = _took(t)
+    else:
+        timings["base agent"] = "cached"
+    t = time.perf_counter()
     single = len(methods) == 1 and len(seeds) == 1
     root = Path(a.out) if a.out else Path(a.workdir) / "runs" / (
         f"cl-{a.preset}-{a.domains}-{methods[0]}-seed{seeds[0]}" if single else f"cl-{a.preset}-{a.domains}")
@@ -335,14 +378,24 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
     for m in methods:
         for sd in seeds:
             out = root if single else root / f"{m}-seed{sd}"
-            r = run_continual(Run(m, a.domains, inp, base, cfg, seed=sd, params=params[m]), out, progress=not a.quiet)
+            r = run_continual(Run(m, a.domains, inp, base, cfg, seed=sd, params=params[m], device=device), out,
+                              progress=not a.quiet)
             results.append({**r, "_path": str(out / "results.json")})
+    timings["continual"] = _took(t)
     report = write_report(results, root / "report")
     print(table_all_metrics(results))
     print(f"\n{len(results)} run(s) in {time.perf_counter() - t0:.0f} s; results: {root}"
           f"{'/results.json' if single else '/<method>-seed<N>/results.json'}")
     print(f"report and plots: {report} ({report.parent})")
+    print("stage timings: " + ", ".join(f"{k} {v}" for k, v in timings.items()))
     return 0
+
+
+def _took(t: float) -> str:
+    import time
+
+    s = time.perf_counter() - t
+    return f"{int(s // 60)} min {s % 60:02.0f} s" if s >= 60 else f"{s:.0f} s"
 
 
 def cmd_report(a: argparse.Namespace) -> int:
@@ -435,6 +488,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="auto: ONNX Runtime on a CPU, torch on a GPU")
     f.add_argument("--workers", type=count(0, 64), default=2, help="render processes, each with its own GL context (0: render in-process; default 2)")
     f.add_argument("--shard", help="I/N: take every N-th viewpoint starting at I")
+    _add_compute(f, "the encoder")
     _add_common(f, preset=True)
     f.set_defaults(func=cmd_render_features)
 
@@ -476,6 +530,7 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--blind", action="store_true", help="blank the instruction (the instruction-blind baseline)")
     t.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override a preset field: model.hidden=256, train.lr=1e-3, weights.rl=0.5 (repeatable)")
+    _add_compute(t)
     _add_common(t, preset=True)
     t.set_defaults(func=cmd_train_base)
 
@@ -485,6 +540,7 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--split", default="val_unseen", choices=["train", "val_seen", "val_unseen", "test_unseen"])
     v.add_argument("--out", required=True, help="output JSON")
     _add_agent_inputs(v)
+    _add_compute(v)
     _add_common(v, preset=True)
     v.set_defaults(func=cmd_evaluate)
 
@@ -506,6 +562,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "(default 0 = all; a cap keeps the 46-48-domain seen splits affordable on a CPU)")
     rc.add_argument("--set", action="append", metavar="KEY=VALUE", help="a strategy parameter, e.g. --set beta=0.3 (repeatable)")
     _add_input_paths(rc)
+    _add_compute(rc)
     _add_common(rc, preset=True)
     rc.set_defaults(func=cmd_run_continual)
 

@@ -40,8 +40,8 @@ def get_preset(name: str) -> Preset:
         raise VlnclError(f"unknown preset {name!r}; known presets: {', '.join(PRESETS)}") from None
 
 
-def scenes_for(preset: Preset, workdir: str | Path, progress: bool = True) -> Path:
-    """The scene-set folder of a preset, built into the work folder if it is missing.
+def scenes_for(preset: Preset, workdir: str | Path, progress: bool = True, built: dict | None = None) -> Path:
+    """The scene-set folder of a preset, built into the work folder if it is missing (then ``built["scenes"]`` is set).
 
     The committed tiny set is used as it is when this is a source checkout.
     """
@@ -54,6 +54,8 @@ def scenes_for(preset: Preset, workdir: str | Path, progress: bool = True) -> Pa
     out = Path(workdir) / "scenes" / f"{s.version}-seed{s.seed}"
     if not (out / "scenes.txt").is_file():
         build_set(preset.scene_set, out, progress=progress, workers=2)
+        if built is not None:
+            built["scenes"] = out
     return out
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import torch
 
-from vlncl.agent.model import CrossModalLayer, ModelConfig, Navigator, build_attention_mask, grid_centres
+from vlncl.agent.model import CrossModalLayer, ModelConfig, Navigator, attention_bias, build_attention_mask, grid_centres
 
 
 def _obs(B=2, C=3, H=4, D=32):
@@ -61,13 +61,14 @@ def test_masked_history_attention_blocks_non_neighbours():
         adj[0, a, b] = adj[0, b, a] = True
     allowed = build_attention_mask(torch.ones(1, H, dtype=torch.bool), slice(0, H), adj)
     x = torch.randn(1, H, h)
-    base = layer(x, allowed)[0, 0]
+    bias = attention_bias(allowed)
+    base = layer(x, bias)[0, 0]
     far = x.clone()
     far[0, 3] += 5.0
     near = x.clone()
     near[0, 1] += 5.0
-    assert torch.allclose(layer(far, allowed)[0, 0], base, atol=1e-6)
-    assert not torch.allclose(layer(near, allowed)[0, 0], base, atol=1e-3)
+    assert torch.allclose(layer(far, bias)[0, 0], base, atol=1e-6)
+    assert not torch.allclose(layer(near, bias)[0, 0], base, atol=1e-3)
 
 
 def test_start_frame_rotates_by_the_start_heading():

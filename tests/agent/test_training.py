@@ -38,10 +38,14 @@ def _cfg(**kw):
 
 
 def test_overfits_twenty_instructions(setup, tmp_path):
-    """About 20 train instructions reach >= 90% SR: the model, losses and rollouts can learn."""
+    """About 20 train instructions reach >= 90% SR: the model, losses and rollouts can learn.
+
+    120 iterations: at 90, SR over seeds 0-12 ranged 76-100 (mean 88), too close to the bar for a test
+    whose point is that learning works; at 120, seeds 0-5 gave 95-100.
+    """
     env, tok, eps, mcfg = setup
     few = eps[:7]  # 21 instructions
-    r = train(mcfg, _cfg(iterations=90, batch_size=8, ckpt_every=10**9), env, tok, few, tmp_path / "ck.pt", progress=False)
+    r = train(mcfg, _cfg(iterations=120, batch_size=8, ckpt_every=10**9), env, tok, few, tmp_path / "ck.pt", progress=False)
     m, traj = evaluate(r["model"], env, Batcher(env, mcfg.feat_dim), tok, few)
     assert m["sr"] >= 90.0, m
     assert len(traj) == 21 and all(t["trajectory"][0][0] == e["path"][0] for t, e in zip(traj[::3], few))

@@ -65,6 +65,7 @@ class NavEnv:
     def __init__(self, graphs, observations, max_actions: int = 15):
         self.graphs, self.obs, self.max_actions = graphs, observations, max_actions
         self.states: list[AgentState] = []
+        self._nbrs: dict[tuple[str, str], list] = {}
 
     def reset(self, episodes: list[dict]) -> list[AgentState]:
         self.states = []
@@ -84,18 +85,25 @@ class NavEnv:
         for nb in g.neighbors(st.viewpoint):
             st.seen_graph.add_edge(st.viewpoint, nb, weight=g[st.viewpoint][nb]["weight"])
 
-    def candidates(self, st: AgentState) -> list[Candidate]:
-        g = self.graphs[st.scan]
-        p = np.asarray(g.nodes[st.viewpoint]["position"])
-        out = []
-        for nb in sorted(g.neighbors(st.viewpoint)):
-            q = np.asarray(g.nodes[nb]["position"])
-            d = q - p
-            world = math.atan2(d[0], d[1])
-            elev = math.atan2(d[2], math.hypot(d[0], d[1]))
-            rel = (world - st.heading + math.pi) % (2 * math.pi) - math.pi
-            out.append(Candidate(nb, view_towards(world, elev), rel, elev, float(np.linalg.norm(d))))
+    def neighbours(self, scan: str, viewpoint: str) -> list[tuple[str, int, float, float, float]]:
+        """(neighbour, view index, world heading, elevation, distance) of a viewpoint's neighbours, sorted; memoised."""
+        k = (scan, viewpoint)
+        out = self._nbrs.get(k)
+        if out is None:
+            g = self.graphs[scan]
+            p = np.asarray(g.nodes[viewpoint]["position"], dtype=float)
+            out = []
+            for nb in sorted(g.neighbors(viewpoint)):
+                d = np.asarray(g.nodes[nb]["position"], dtype=float) - p
+                world = math.atan2(d[0], d[1])
+                elev = math.atan2(d[2], math.hypot(d[0], d[1]))
+                out.append((nb, view_towards(world, elev), world, elev, float(np.linalg.norm(d))))
+            self._nbrs[k] = out
         return out
+
+    def candidates(self, st: AgentState) -> list[Candidate]:
+        return [Candidate(nb, vi, (world - st.heading + math.pi) % (2 * math.pi) - math.pi, elev, dist)
+                for nb, vi, world, elev, dist in self.neighbours(st.scan, st.viewpoint)]
 
     def features(self, st: AgentState) -> np.ndarray:
         """(36, D) features of the agent's current viewpoint."""

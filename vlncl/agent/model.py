@@ -26,6 +26,7 @@ import math
 from dataclasses import dataclass
 
 import torch
+import torch.nn.functional as F
 from torch import nn
 
 
@@ -96,29 +97,106 @@ def build_attention_mask(valid: torch.Tensor, hist_slice: slice, hist_adj: torch
     return allowed
 
 
+def attention_bias(allowed: torch.Tensor, dtype: torch.dtype = torch.float32) -> torch.Tensor:
+    """(B, T, T) allowed -> (B, 1, T, T) additive bias, 0 or -inf: made once per step, shared by every head and layer."""
+    bias = torch.zeros(allowed.shape, dtype=dtype, device=allowed.device)
+    return bias.masked_fill_(~allowed, float("-inf"))[:, None]
+
+
+def fast_dropout(x: torch.Tensor, p: float, training: bool) -> torch.Tensor:
+    """Inverted dropout whose keep-mask comes from 16-bit random integers, four to a 64-bit draw.
+
+    On a CPU this is about 3.5 times cheaper than ``torch.nn.functional.dropout``
+    (0.28 against 0.97 ms on a (16, 75, 128) tensor, 2 cores), whose Bernoulli
+    draws were a tenth of a training step. The drop probability is rounded to a
+    multiple of 1/65536 (0.1 -> 0.100006) and the scale uses the rounded value, so
+    the expectation is exact. Other devices use torch's own dropout.
+    """
+    if not training or p <= 0:
+        return x
+    if x.device.type != "cpu":
+        return F.dropout(x, p, True)
+    cut = round(p * 65536)
+    n = x.numel()
+    bits = torch.randint(-(2**63), 2**63 - 1, ((n + 3) // 4,), dtype=torch.int64).view(torch.int16)[:n].view(x.shape)
+    keep = bits >= cut - 32768
+    return x * (keep.to(x.dtype) * (65536.0 / (65536 - cut)))
+
+
+def _split(t: torch.Tensor, heads: int) -> torch.Tensor:
+    """(N, T, h) -> (N, heads, T, h / heads)."""
+    N, T, h = t.shape
+    return t.view(N, T, heads, h // heads).transpose(1, 2)
+
+
+def _merge(t: torch.Tensor) -> torch.Tensor:
+    """(N, heads, T, d) -> (N, T, heads * d)."""
+    N, H, T, d = t.shape
+    return t.transpose(1, 2).reshape(N, T, H * d)
+
+
 class CrossModalLayer(nn.Module):
-    """Masked self-attention over the state tokens, cross-attention to the instruction, then an FFN."""
+    """Masked self-attention over the state tokens, cross-attention to the instruction, then an FFN.
+
+    The two ``nn.MultiheadAttention`` modules hold the weights (so checkpoints keep their names);
+    attention runs through ``scaled_dot_product_attention`` directly, which lets the instruction's
+    keys and values be projected once per rollout (:meth:`text_keys`) instead of at every step.
+    """
 
     def __init__(self, hidden: int, heads: int, dropout: float):
         super().__init__()
         self.heads = heads
+        self.p = dropout
         # Dropout only on the residual branches: attention-weight and FFN-inner dropout cost a third of a CPU
         # training step (random numbers for every (head, query, key) and every 4h-wide unit) and were not needed.
         self.self_attn = nn.MultiheadAttention(hidden, heads, batch_first=True)
         self.cross_attn = nn.MultiheadAttention(hidden, heads, batch_first=True)
         self.ffn = nn.Sequential(nn.Linear(hidden, 4 * hidden), nn.GELU(), nn.Linear(4 * hidden, hidden))
         self.n1, self.n2, self.n3 = nn.LayerNorm(hidden), nn.LayerNorm(hidden), nn.LayerNorm(hidden)
-        self.drop = nn.Dropout(dropout)
 
-    def forward(self, x, allowed, text=None, text_pad=None):
-        # x: (B, T, h); allowed: (B, T, T) bool; text: (B, L, h); text_pad: (B, L) bool, True = padding.
-        mask = (~allowed).repeat_interleave(self.heads, dim=0)  # (B*heads, T, T), True = blocked
-        y, _ = self.self_attn(x, x, x, attn_mask=mask, need_weights=False)
-        x = self.n1(x + self.drop(y))
+    def text_keys(self, words: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """(B, L, h) instruction states -> this layer's cross-attention keys and values, each (B, heads, L, d)."""
+        h = words.shape[-1]
+        ca = self.cross_attn
+        k, v = F.linear(words, ca.in_proj_weight[h:], ca.in_proj_bias[h:]).chunk(2, dim=-1)
+        return _split(k, self.heads), _split(v, self.heads)
+
+    def forward(self, x, bias, text=None, text_bias=None):
+        """x: (N, T, h); bias: (N, 1, T, T) from :func:`attention_bias`; text: (keys, values) from
+        :meth:`text_keys` for the same N rows; text_bias: (N, 1, 1, L), -inf at the instruction's padding."""
+        h = x.shape[-1]
+        sa = self.self_attn
+        q, k, v = (_split(t, self.heads) for t in F.linear(x, sa.in_proj_weight, sa.in_proj_bias).chunk(3, dim=-1))
+        y = sa.out_proj(_merge(F.scaled_dot_product_attention(q, k, v, attn_mask=bias)))
+        x = self.n1(x + fast_dropout(y, self.p, self.training))
         if text is not None:
-            y, _ = self.cross_attn(x, text, text, key_padding_mask=text_pad, need_weights=False)
-            x = self.n2(x + self.drop(y))
-        return self.n3(x + self.drop(self.ffn(x)))
+            ca = self.cross_attn
+            q = _split(F.linear(x, ca.in_proj_weight[:h], ca.in_proj_bias[:h]), self.heads)
+            y = ca.out_proj(_merge(F.scaled_dot_product_attention(q, text[0], text[1], attn_mask=text_bias)))
+            x = self.n2(x + fast_dropout(y, self.p, self.training))
+        return self.n3(x + fast_dropout(self.ffn(x), self.p, self.training))
+
+
+@dataclass
+class TextState:
+    """An instruction batch encoded once per rollout: what every decision step reads of it."""
+
+    words: torch.Tensor  # (B, L, h) word states
+    pad: torch.Tensor  # (B, L) bool, True = padding
+    sent: torch.Tensor  # (B, h) sentence embedding (the output at <cls>)
+    keys: list  # per cross-modal layer, (keys, values) of the cross-attention, each (B, heads, L, d)
+    bias: torch.Tensor  # (B, 1, 1, L) additive cross-attention bias (-inf at padding)
+    targets: torch.Tensor  # (B, grid*grid, h) target tokens (cell encoding x sentence embedding)
+
+    def take(self, rows: torch.Tensor | None) -> "TextState":
+        """The rows of some episodes, in the given order (``None``: all, as they are)."""
+        if rows is None:
+            return self
+        # index_select, not t[rows]: rows repeat (one per step of an agent), and the backward of advanced indexing
+        # with repeated indices accumulates in a thread-dependent order on a CPU (two identical runs differed).
+        sel = lambda t: t.index_select(0, rows)  # noqa: E731
+        return TextState(sel(self.words), sel(self.pad), sel(self.sent), [(sel(k), sel(v)) for k, v in self.keys],
+                         sel(self.bias), sel(self.targets))
 
 
 class Navigator(nn.Module):
@@ -158,63 +236,95 @@ class Navigator(nn.Module):
         if not self.training or p <= 0:
             return None
         keep = torch.rand(batch, self.cfg.feat_dim, generator=generator) >= p
-        return keep.to(self.word.weight.dtype) / (1 - p)
+        return (keep.to(self.word.weight.dtype) / (1 - p)).to(self.word.weight.device)
 
-    def encode_text(self, ids: torch.Tensor):
-        """(B, L) ids -> (B, L, h) word states, (B, L) padding mask, (B, h) sentence embedding."""
+    def encode_text(self, ids: torch.Tensor) -> TextState:
+        """(B, L) ids -> the instruction's states, its cross-attention keys per layer and the target tokens."""
         pad = ids == 0
         pos = torch.arange(ids.shape[1], device=ids.device)[None]
         x = self.word(ids) + self.word_pos(pos)
         x = self.text_encoder(x, src_key_padding_mask=pad)
-        return x, pad, x[:, 0]
+        sent = x[:, 0]
+        bias = torch.zeros(pad.shape, dtype=x.dtype, device=x.device).masked_fill_(pad, float("-inf"))[:, None, None]
+        h = self.cfg.hidden
+        targets = self.target_pos(sincos_position(self.grid, h))[None] * sent[:, None] + self.type_emb.weight[4]
+        return TextState(x, pad, sent, [layer.text_keys(x) for layer in self.layers], bias, targets)
 
-    def forward(self, text, obs: dict) -> dict:
-        """One decision step.
+    def project(self, feats: torch.Tensor, feat_mask: torch.Tensor | None = None) -> torch.Tensor:
+        """(N, K, D) image features -> (N, K, h), the image projection's linear part (before its LayerNorm).
+
+        It is affine, so the projection of a panorama's mean feature is the mean of its views'
+        projections: a rollout projects each panorama's 36 views once and takes the candidates
+        (a subset of the views) and the history token (the mean) from them.
+        """
+        if feat_mask is not None:
+            feats = feats * feat_mask[:, None]
+        return self.img[0](feats)
+
+    def image_tokens(self, projected: torch.Tensor) -> torch.Tensor:
+        """The LayerNorm that finishes the image projection."""
+        return self.img[1](projected)
+
+    def forward(self, text: TextState, obs: dict) -> dict:
+        """One decision step from raw features (the reference path; rollouts call :meth:`decide`).
 
         Args:
-            text: (words, padding, sentence) from :meth:`encode_text`.
+            text: from :meth:`encode_text`.
             obs: batched tensors:
                 ``views`` (B, 36, D), ``view_angles`` (B, 36, 4);
                 ``cand_feats`` (B, C, D), ``cand_angles`` (B, C, 5), ``cand_mask`` (B, C);
-                ``hist_feats`` (B, H, D), ``hist_angles`` (B, H, 4), ``hist_steps`` (B, H) long,
-                ``hist_xy`` (B, H, 2), ``hist_mask`` (B, H), ``hist_adj`` (B, H, H), ``hist_action_mask`` (B, H);
-                optionally ``feat_mask`` (B, D) from :meth:`feature_mask`.
+                ``hist_feats`` (B, H, D) (each visited node's mean view feature), ``hist_angles`` (B, H, 4),
+                ``hist_steps`` (B, H) long, ``hist_xy`` (B, H, 2), ``hist_mask`` (B, H), ``hist_adj`` (B, H, H),
+                ``hist_action_mask`` (B, H); optionally ``feat_mask`` (B, D) from :meth:`feature_mask`.
+
+        Returns: as :meth:`decide`.
+        """
+        fm = obs.get("feat_mask")
+        tok = lambda f: self.image_tokens(self.project(f, fm))  # noqa: E731
+        return self.decide(text, {**obs, "view_img": tok(obs["views"]), "cand_img": tok(obs["cand_feats"]),
+                                  "hist_img": tok(obs["hist_feats"])})
+
+    def decide(self, text: TextState, p: dict) -> dict:
+        """One decision step of N agents whose image tokens are already projected.
+
+        Args:
+            text: from :meth:`encode_text`; ``p["rows"]`` (N,) long, if present, picks each agent's
+                instruction row (a rollout's active agents, or every step of a teacher-forced rollout at once).
+            p: ``view_img`` (N, 36, h), ``cand_img`` (N, C, h), ``hist_img`` (N, H, h) image tokens
+                (:meth:`image_tokens`), and the angles, steps, positions and masks named in :meth:`forward`.
 
         Returns:
-            ``logits`` (B, 1 + C + H): stop, candidates, visited nodes (invalid ones at the dtype's minimum);
-            ``hist_scores`` (B, H): the visited nodes' scores before the action mask (for the history teacher);
-            ``target_logits`` (B, grid*grid).
+            ``logits`` (N, 1 + C + H): stop, candidates, visited nodes (invalid ones at the dtype's minimum);
+            ``hist_scores`` (N, H): the visited nodes' scores before the action mask (for the history teacher);
+            ``target_logits`` (N, grid*grid).
         """
-        words, pad, sent = text
-        B = sent.shape[0]
+        t = text.take(p.get("rows"))
+        N = t.sent.shape[0]
         h = self.cfg.hidden
         te = self.type_emb.weight
-        fm = obs.get("feat_mask")
-        img = self.img if fm is None else (lambda f: self.img(f * fm[:, None].to(f.device)))
-        glob = (sent + te[0])[:, None]  # (B, 1, h)
-        hist = (img(obs["hist_feats"]) + self.hist_angle(obs["hist_angles"]) + self.step_emb(obs["hist_steps"])
-                + self.hist_pos(sincos_position(obs["hist_xy"], h)) + te[1])  # (B, H, h)
-        views = img(obs["views"]) + self.view_angle(obs["view_angles"]) + te[2]  # (B, 36, h)
-        cands = img(obs["cand_feats"]) + self.cand_angle(obs["cand_angles"]) + te[3]  # (B, C, h)
-        tgt = self.target_pos(sincos_position(self.grid, h))[None] * sent[:, None] + te[4]  # (B, 25, h)
-        x = torch.cat([glob, hist, views, cands, tgt], dim=1)
-        H, C, G = hist.shape[1], cands.shape[1], tgt.shape[1]
-        ones = lambda n: torch.ones(B, n, dtype=torch.bool, device=x.device)  # noqa: E731
-        valid = torch.cat([ones(1), obs["hist_mask"], ones(36), obs["cand_mask"], ones(G)], dim=1)
+        glob = (t.sent + te[0])[:, None]  # (N, 1, h)
+        hist = (p["hist_img"] + self.hist_angle(p["hist_angles"]) + self.step_emb(p["hist_steps"])
+                + self.hist_pos(sincos_position(p["hist_xy"], h)) + te[1])  # (N, H, h)
+        views = p["view_img"] + self.view_angle(p["view_angles"]) + te[2]  # (N, 36, h)
+        cands = p["cand_img"] + self.cand_angle(p["cand_angles"]) + te[3]  # (N, C, h)
+        x = torch.cat([glob, hist, views, cands, t.targets], dim=1)
+        H, C, G = hist.shape[1], cands.shape[1], t.targets.shape[1]
+        ones = lambda n: torch.ones(N, n, dtype=torch.bool, device=x.device)  # noqa: E731
+        valid = torch.cat([ones(1), p["hist_mask"], ones(36), p["cand_mask"], ones(G)], dim=1)
         hs = slice(1, 1 + H)
-        allowed = build_attention_mask(valid, hs, obs["hist_adj"])
-        for layer in self.layers:
-            x = layer(x, allowed, words, pad)
-        g = x[:, 0]  # (B, h)
+        bias = attention_bias(build_attention_mask(valid, hs, p["hist_adj"]), x.dtype)
+        for layer, kv in zip(self.layers, t.keys):
+            x = layer(x, bias, kv, t.bias)
+        g = x[:, 0]  # (N, h)
         c0 = 1 + H + 36
         cand_tok, hist_tok, tgt_tok = x[:, c0 : c0 + C], x[:, hs], x[:, c0 + C :]
-        stop = self.stop_head(g)  # (B, 1)
-        cand_logit = self.act_head(cand_tok * g[:, None]).squeeze(-1)  # (B, C)
-        hist_logit = self.act_head(hist_tok * g[:, None]).squeeze(-1)  # (B, H)
+        stop = self.stop_head(g)  # (N, 1)
+        cand_logit = self.act_head(cand_tok * g[:, None]).squeeze(-1)  # (N, C)
+        hist_logit = self.act_head(hist_tok * g[:, None]).squeeze(-1)  # (N, H)
         neg = torch.finfo(x.dtype).min
-        cand_logit = cand_logit.masked_fill(~obs["cand_mask"], neg)
-        hist_scores = hist_logit.masked_fill(~obs["hist_mask"], neg)  # every visited node (history teacher)
-        hist_logit = hist_logit.masked_fill(~(obs["hist_mask"] & obs["hist_action_mask"]), neg)
+        cand_logit = cand_logit.masked_fill(~p["cand_mask"], neg)
+        hist_scores = hist_logit.masked_fill(~p["hist_mask"], neg)  # every visited node (history teacher)
+        hist_logit = hist_logit.masked_fill(~(p["hist_mask"] & p["hist_action_mask"]), neg)
         return {
             "logits": torch.cat([stop, cand_logit, hist_logit], dim=1),
             "hist_scores": hist_scores,

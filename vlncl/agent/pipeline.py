@@ -35,14 +35,26 @@ class Inputs:
 
 def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, features: str | None = None,
             data: str | None = None, encoder: str = "efficientnet-lite0", seed: int = 0, progress: bool = True,
-            need_features: bool = True) -> Inputs:
-    """Resolve (and build where missing) the scene set, the feature store and the episodes."""
+            need_features: bool = True, timings: dict | None = None) -> Inputs:
+    """Resolve (and build where missing) the scene set, the feature store and the episodes.
+
+    ``timings``, if given, gets each stage's wall time ("scenes", "features", "episodes"), or "cached".
+    """
+    import time
+
+    def took(stage, t, built):
+        if timings is not None:
+            s = time.perf_counter() - t
+            timings[stage] = (f"{int(s // 60)} min {s % 60:02.0f} s" if s >= 60 else f"{s:.0f} s") if built else "cached"
+
     from ..data.episodes import EpisodeConfig, make_episodes
     from ..features.extract import list_jobs, render_features
 
     preset = get_preset(preset_name)
     workdir = Path(workdir)
-    sc = Path(scenes) if scenes else scenes_for(preset, workdir, progress)
+    t, built = time.perf_counter(), {}
+    sc = Path(scenes) if scenes else scenes_for(preset, workdir, progress, built)
+    took("scenes", t, bool(built))
     res, vfov = preset.resolution, preset.vfov
     feats = Path(features) if features else features_path(workdir, list_jobs(sc)[1], encoder, res, vfov)
     if features and feats.is_file():
@@ -54,13 +66,21 @@ def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, fe
         except OSError:
             st = {}  # not HDF5: opening the store later says so, naming the file
         res, vfov, encoder = int(st.get("resolution", res)), float(st.get("vfov", vfov)), str(st.get("encoder", encoder))
+    t = time.perf_counter()
     if need_features and not feats.is_file():
         from ..features.encoders import Encoder
 
         render_features(sc, feats, Encoder(encoder), resolution=res, vfov=vfov, workers=2, progress=progress)
+        took("features", t, True)
+    else:
+        took("features", t, False)
     dd = Path(data) if data else workdir / "data" / f"{sc.name}-{preset_name}-seed{seed}"
+    t = time.perf_counter()
     if not (dd / "R2R_train.json").is_file():
         make_episodes(sc, dd, EpisodeConfig.for_preset(preset_name, seed=seed), progress=progress)
+        took("episodes", t, True)
+    else:
+        took("episodes", t, False)
     return Inputs(sc, feats, dd, res, vfov, encoder)
 
 
@@ -132,7 +152,7 @@ def split_overrides(sets: dict) -> tuple[dict, dict, dict]:
 
 def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool = False, iterations: int | None = None,
                observations: str = "store", progress: bool = True, frame: str | None = None,
-               sets: dict | None = None) -> dict:
+               sets: dict | None = None, device: str = "cpu") -> dict:
     """Train (or resume) the preset's base agent into checkpoint ``out``; writes ``config.json`` beside it.
 
     ``sets`` overrides preset fields (see :func:`split_overrides`), e.g. ``{"train.lr": 1e-3, "hidden": 256}``.
@@ -167,7 +187,7 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
     write_json(out.parent / "config.json", {"train": json.loads(json.dumps(asdict(tcfg))), "model": asdict(mcfg),
                                              "inputs": resolved(inp), "preset": preset})
     return train(mcfg, tcfg, env, tok, eps["train"], out, val={"val_seen": eps["val_seen"], "val_unseen": eps["val_unseen"]},
-                 progress=progress)
+                 progress=progress, device=device)
 
 
 def base_checkpoint_path(workdir: str | Path, preset: str, seed: int = 0, blind: bool = False) -> Path:

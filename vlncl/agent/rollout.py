@@ -51,77 +51,137 @@ class LossWeights:
     target: float = 0.2
 
 
-def _view_angles(heading: float) -> np.ndarray:
-    """(36, 4) sin/cos of each view's heading relative to the agent, and of its elevation."""
-    idx = np.arange(36)
-    h = (idx % N_HEADINGS) * ANGLE - heading
-    e = (idx // N_HEADINGS - 1) * ANGLE
-    return np.stack([np.sin(h), np.cos(h), np.sin(e), np.cos(e)], axis=1).astype(np.float32)
+@dataclass
+class Decision:
+    """One agent at one step: what the model reads there, and (when training) the teachers' answers."""
+
+    agent: int  # row in the rollout's batch
+    scan: str
+    viewpoint: str
+    step: int
+    record: int  # this decision's number within the rollout; its panorama's history token is row ``record``
+    feats: np.ndarray  # (36, D) view features of the current viewpoint
+    heading: float
+    cands: list  # list[Candidate]
+    hist: list[str]  # visited nodes, in order of first visit (the current one included)
+    hist_rec: list[int]  # per visited node, the record whose panorama gives its history token
+    hist_angles: np.ndarray  # (H, 4)
+    hist_xy: np.ndarray  # (H, 2), in the model's frame
+    hist_adj: np.ndarray  # (H, H) bool
+    hist_action: np.ndarray  # (H,) bool: a visited node that is a jump target (not here, not a candidate)
+    teacher: int = 0  # index into [stop, candidates..., history...]
+    hist_teacher: int = 0  # index into the history
+
+    def action(self, k: int) -> str | None:
+        """The viewpoint that an unpadded action index means (``None`` = stop)."""
+        if k == 0:
+            return None
+        if k <= len(self.cands):
+            return self.cands[k - 1].viewpoint
+        return self.hist[k - 1 - len(self.cands)]
+
+    def keys(self, C: int, H: int) -> list[str | None]:
+        """What each position of a padded action space of C candidates and H history slots means."""
+        row = [STOP] + [c.viewpoint for c in self.cands] + [None] * (C - len(self.cands))
+        return row + [self.hist[k] if k < len(self.hist) and self.hist_action[k] else None for k in range(H)]
+
+
+class _Track:
+    """Per agent and rollout: the visited nodes' positions and adjacency, grown as the agent visits more."""
+
+    def __init__(self, n_max: int):
+        self.adj = np.zeros((n_max, n_max), bool)
+        self.pos: list[np.ndarray] = []
 
 
 class Batcher:
-    """Builds padded model inputs from environment states (features come from the env's observation provider)."""
+    """Builds the model's per-step inputs from environment states (features come from the env's observation provider).
+
+    :meth:`decision` gathers one agent's step; :meth:`collate` pads a list of them into arrays.
+    The visited graph's adjacency and positions grow incrementally per agent (:class:`_Track`),
+    rather than being rebuilt from the graph at every step.
+    """
 
     def __init__(self, env: NavEnv, feat_dim: int, device: str = "cpu"):
-        self.env, self.D, self.device = env, feat_dim, device
-        self._pano_mean: dict[tuple[str, str], np.ndarray] = {}
+        self.env, self.D, self.device = env, feat_dim, torch.device(device)
+        self._pos: dict[tuple[str, str], np.ndarray] = {}
 
-    def pano_mean(self, scan: str, vp: str) -> np.ndarray:
+    def position(self, scan: str, vp: str) -> np.ndarray:
         k = (scan, vp)
-        if k not in self._pano_mean:
-            self._pano_mean[k] = self.env.obs.features(scan, vp).mean(0)
-        return self._pano_mean[k]
+        p = self._pos.get(k)
+        if p is None:
+            p = self._pos[k] = np.asarray(self.env.graphs[scan].nodes[vp]["position"], dtype=np.float64)
+        return p
 
-    def build(self, states: list[AgentState], steps: int):
-        """Returns (obs tensors, per-agent candidate lists, per-agent history node lists)."""
-        B = len(states)
-        cands = [self.env.candidates(s) for s in states]
-        C = max(1, max(len(c) for c in cands))
-        H = max(len(s.visited) for s in states)
-        D = self.D
-        views = np.zeros((B, 36, D), np.float32)
-        vang = np.zeros((B, 36, 4), np.float32)
-        cf = np.zeros((B, C, D), np.float32)
-        ca = np.zeros((B, C, 5), np.float32)
-        cm = np.zeros((B, C), bool)
-        hf = np.zeros((B, H, D), np.float32)
-        ha = np.zeros((B, H, 4), np.float32)
-        hs = np.zeros((B, H), np.int64)
-        hxy = np.zeros((B, H, 2), np.float32)
-        hm = np.zeros((B, H), bool)
-        hadj = np.zeros((B, H, H), bool)
-        ham = np.zeros((B, H), bool)
-        for b, s in enumerate(states):
-            g = self.env.graphs[s.scan]
-            feats = self.env.features(s)
-            views[b] = feats
-            vang[b] = _view_angles(s.heading)
-            for k, c in enumerate(cands[b]):
-                cf[b, k] = feats[c.view_index]
-                ca[b, k] = [math.sin(c.heading), math.cos(c.heading), math.sin(c.elevation), math.cos(c.elevation), c.distance / 3.0]
-                cm[b, k] = True
-            start = np.asarray(g.nodes[s.trajectory[0]]["position"])
-            pos = {v: np.asarray(g.nodes[v]["position"]) for v in s.visited}
-            for k, v in enumerate(s.visited):
-                hf[b, k] = self.pano_mean(s.scan, v)
-                hxy[b, k] = (pos[v] - start)[:2]
-                hs[b, k] = min(k, steps)
-                hm[b, k] = True
-                ham[b, k] = v != s.viewpoint and not g.has_edge(s.viewpoint, v)  # neighbours are candidates already
-                if k:
-                    prev = s.visited[k - 1]
-                    d = pos[v] - pos[prev]
-                    hh = math.atan2(d[0], d[1]) - s.heading
-                    ee = math.atan2(d[2], math.hypot(d[0], d[1]))
-                    ha[b, k] = [math.sin(hh), math.cos(hh), math.sin(ee), math.cos(ee)]
-                for j, w in enumerate(s.visited):
-                    if g.has_edge(v, w):
-                        hadj[b, k, j] = True
-        t = lambda a: torch.from_numpy(a).to(self.device)  # noqa: E731
-        obs = {"views": t(views), "view_angles": t(vang), "cand_feats": t(cf), "cand_angles": t(ca), "cand_mask": t(cm),
-               "hist_feats": t(hf), "hist_angles": t(ha), "hist_steps": t(hs), "hist_xy": t(hxy), "hist_mask": t(hm),
-               "hist_adj": t(hadj), "hist_action_mask": t(ham)}
-        return obs, cands, [list(s.visited) for s in states]
+    def decision(self, b: int, st: AgentState, step: int, record: int, pano_of: dict, track: _Track,
+                 frame: float | None, teach: tuple | None) -> Decision:
+        """Agent ``b``'s inputs at ``step``; ``teach`` = (geodesic, goal) also computes the teachers' answers."""
+        g = self.env.graphs[st.scan]
+        pano_of.setdefault((b, st.viewpoint), record)
+        cands = self.env.candidates(st)
+        vis = st.visited
+        n, k0 = len(vis), len(track.pos)
+        for k in range(k0, n):
+            track.pos.append(self.position(st.scan, vis[k]))
+            for j in range(k):
+                if g.has_edge(vis[k], vis[j]):
+                    track.adj[k, j] = track.adj[j, k] = True
+        P = np.stack(track.pos)
+        xy = (P - self.position(st.scan, st.trajectory[0]))[:, :2].astype(np.float32)
+        if frame is not None:
+            xy = to_start_frame(xy, frame)
+        ha = np.zeros((n, 4), np.float32)
+        if n > 1:
+            d = P[1:] - P[:-1]
+            hh = np.arctan2(d[:, 0], d[:, 1]) - st.heading
+            ee = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))
+            ha[1:] = np.stack([np.sin(hh), np.cos(hh), np.sin(ee), np.cos(ee)], axis=1)
+        near = {c.viewpoint for c in cands}
+        ham = np.array([v != st.viewpoint and v not in near for v in vis], bool)  # neighbours are candidates already
+        dec = Decision(b, st.scan, st.viewpoint, step, record, self.env.features(st), st.heading, cands, list(vis),
+                       [pano_of[(b, v)] for v in vis], ha, xy, track.adj[:n, :n].copy(), ham)
+        if teach is not None:
+            dist, goal = teach
+            dec.teacher = teacher_index(st, cands, dec.hist, dist, goal)
+            dec.hist_teacher = history_teacher(dec.hist, dist, goal)
+        return dec
+
+    def collate(self, decs: list[Decision]) -> dict:
+        """Pad decisions into arrays (numpy): the candidates as view indices, the history as record indices (-1 = padding)."""
+        N = len(decs)
+        C = max(1, max(len(d.cands) for d in decs))
+        H = max(len(d.hist) for d in decs)
+        cv = np.zeros((N, C), np.int64)
+        ca = np.zeros((N, C, 5), np.float32)
+        cm = np.zeros((N, C), bool)
+        hr = np.full((N, H), -1, np.int64)
+        ha = np.zeros((N, H, 4), np.float32)
+        hs = np.zeros((N, H), np.int64)
+        hxy = np.zeros((N, H, 2), np.float32)
+        hm = np.zeros((N, H), bool)
+        hadj = np.zeros((N, H, H), bool)
+        ham = np.zeros((N, H), bool)
+        for i, d in enumerate(decs):
+            for k, c in enumerate(d.cands):
+                cv[i, k] = c.view_index
+                ca[i, k] = [math.sin(c.heading), math.cos(c.heading), math.sin(c.elevation), math.cos(c.elevation), c.distance / 3.0]
+            cm[i, : len(d.cands)] = True
+            n = len(d.hist)
+            hr[i, :n] = d.hist_rec
+            ha[i, :n] = d.hist_angles
+            hs[i, :n] = np.minimum(np.arange(n), d.step)
+            hxy[i, :n] = d.hist_xy
+            hm[i, :n] = True
+            hadj[i, :n, :n] = d.hist_adj
+            ham[i, :n] = d.hist_action
+        heading = np.array([d.heading for d in decs], np.float64)
+        idx = np.arange(36)
+        vh = (idx % N_HEADINGS) * ANGLE - heading[:, None]  # (N, 36)
+        ve = np.broadcast_to((idx // N_HEADINGS - 1) * ANGLE, vh.shape)
+        vang = np.stack([np.sin(vh), np.cos(vh), np.sin(ve), np.cos(ve)], axis=-1).astype(np.float32)
+        return {"view_angles": vang, "cand_view": cv, "cand_angles": ca,
+                "cand_mask": cm, "hist_rec": hr, "hist_angles": ha, "hist_steps": hs, "hist_xy": hxy, "hist_mask": hm,
+                "hist_adj": hadj, "hist_action_mask": ham, "rows": np.array([d.agent for d in decs], np.int64)}
 
 
 def teacher_index(state: AgentState, cands, hist, dist: Geodesic, goal: str) -> int:
@@ -157,134 +217,255 @@ def target_cell(model_grid: torch.Tensor, start_xy: np.ndarray, goal_xy: np.ndar
     return int(torch.argmin(((model_grid - rel) ** 2).sum(-1)))
 
 
-def action_keys(cands, hists, obs, C: int) -> list[list[str | None]]:
-    """Per agent, what each position of the padded action space means: ``STOP``, a viewpoint id, or None (invalid)."""
-    H = obs["hist_mask"].shape[1]
-    ok = (obs["hist_mask"] & obs["hist_action_mask"]).tolist()
-    out = []
-    for b in range(len(cands)):
-        row = [STOP] + [c.viewpoint for c in cands[b]] + [None] * (C - len(cands[b]))
-        row += [hists[b][k] if k < len(hists[b]) and ok[b][k] else None for k in range(H)]
-        out.append(row)
-    return out
-
-
 STOP = "STOP"
+
+
+class _Rollout:
+    """The model side of one rollout: the instruction encoded once, the panoramas projected once, the losses."""
+
+    def __init__(self, model, batcher: Batcher, states, text, fmask, frames, goals, dists, teach: bool, memo: dict | None):
+        self.model, self.batcher, self.states, self.text, self.fmask = model, batcher, states, text, fmask
+        self.memo = memo if fmask is None else None
+        self.frames, self.goals, self.dists, self.teach = frames, goals, dists, teach
+        self.B = len(states)
+        n_max = batcher.env.max_actions + 2
+        self.tracks = [_Track(n_max) for _ in states]
+        self.pano_of: dict[tuple[int, str], int] = {}
+        self.panos: list[torch.Tensor] = []  # per forward call, the (N, h) panorama tokens of its decisions
+        self.records = 0
+        self.dev = batcher.device
+
+    def decisions(self, step: int) -> list[Decision]:
+        """The step's decisions of every agent that is still going."""
+        out = []
+        for b, s in enumerate(self.states):
+            if s.done:
+                continue
+            teach = (self.dists[s.scan], self.goals[b]) if self.teach else None
+            out.append(self.batcher.decision(b, s, step, self.records, self.pano_of, self.tracks[b], self.frames[b], teach))
+            self.records += 1
+        return out
+
+    def forward(self, decs: list[Decision]) -> tuple[dict, int, int]:
+        """Score a list of decisions in one call of the model; returns (outputs, C, H)."""
+        a = self.batcher.collate(decs)
+        t = lambda x: torch.from_numpy(x).to(self.dev)  # noqa: E731
+        rows = t(a["rows"])
+        m = self.model
+        view_img, pano_now = self.images(decs, rows)
+        self.panos.append(pano_now)
+        h = view_img.shape[-1]
+        pano = torch.cat(self.panos + [view_img.new_zeros(1, h)])  # the last row pads
+        hr = t(a["hist_rec"])
+        hr = torch.where(hr < 0, pano.shape[0] - 1, hr)
+        hist_img = pano.index_select(0, hr.reshape(-1)).view(*hr.shape, h)  # index_select: a deterministic backward
+        cv = t(a["cand_view"])
+        cand_img = view_img.gather(1, cv[..., None].expand(-1, -1, h))
+        same = len(decs) == self.B and bool((a["rows"] == np.arange(self.B)).all())
+        parts = {"rows": None if same else rows, "view_img": view_img, "cand_img": cand_img, "hist_img": hist_img,
+                 **{k: t(a[k]) for k in ("view_angles", "cand_angles", "cand_mask", "hist_angles", "hist_steps", "hist_xy",
+                                         "hist_mask", "hist_adj", "hist_action_mask")}}
+        out = m.decide(self.text, parts)
+        if torch.isnan(out["logits"]).any():
+            raise FloatingPointError("nan in the action logits")
+        return out, a["cand_mask"].shape[1], a["hist_mask"].shape[1]
+
+    def images(self, decs: list[Decision], rows: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """(N, 36, h) view tokens and (N, h) panorama tokens of the decisions' viewpoints.
+
+        Each panorama's 36 views go through the image projection once per decision; the history
+        token is the projection of the panorama's mean feature, which (the projection being affine)
+        is the mean of the views' projections. With a memo (evaluation: no feature mask, fixed
+        weights), each viewpoint is projected once per evaluation.
+        """
+        m, dev = self.model, self.dev
+        if self.memo is None:
+            fm = None if self.fmask is None else self.fmask[rows]
+            lin = m.project(torch.from_numpy(np.stack([d.feats for d in decs])).to(dev), fm)
+            return m.image_tokens(lin), m.image_tokens(lin.mean(1))
+        keys = [(d.scan, d.viewpoint) for d in decs]
+        new = {k: d.feats for k, d in zip(keys, decs) if k not in self.memo}
+        if new:
+            lin = m.project(torch.from_numpy(np.stack(list(new.values()))).to(dev))
+            views, panos = m.image_tokens(lin), m.image_tokens(lin.mean(1))
+            for i, k in enumerate(new):
+                self.memo[k] = (views[i], panos[i])
+        return torch.stack([self.memo[k][0] for k in keys]), torch.stack([self.memo[k][1] for k in keys])
+
+    def teacher_targets(self, decs: list[Decision], C: int) -> torch.Tensor:
+        """The teacher's action of each decision, in the padded layout [stop, C candidates, history]."""
+        return torch.tensor([d.teacher if d.teacher <= len(d.cands) else 1 + C + (d.teacher - 1 - len(d.cands))
+                             for d in decs], device=self.dev)
+
+    def losses(self, out: dict, decs: list[Decision], C: int, cells: torch.Tensor) -> tuple:
+        """Per decision: cross-entropy to the teacher, to the history teacher, and to the target cell."""
+        rows = torch.tensor([d.agent for d in decs], device=self.dev)
+        ce = F.cross_entropy(out["logits"], self.teacher_targets(decs, C), reduction="none")
+        hce = F.cross_entropy(out["hist_scores"], torch.tensor([d.hist_teacher for d in decs], device=self.dev), reduction="none")
+        tce = F.cross_entropy(out["target_logits"], cells[rows], reduction="none")
+        return ce, hce, tce
+
+    def step_logits(self, out: dict, decs: list[Decision], C: int, H: int) -> list:
+        """Per step: the (B, 1 + C + H) logits (rows of finished agents at the minimum), action keys, active flags."""
+        neg = torch.finfo(out["logits"].dtype).min
+        by_step: dict[int, list[int]] = {}
+        for i, d in enumerate(decs):
+            by_step.setdefault(d.step, []).append(i)
+        res = []
+        for s in sorted(by_step):
+            idx = by_step[s]
+            agents = [decs[i].agent for i in idx]
+            full = out["logits"].new_full((self.B, 1 + C + H), neg)
+            rows = out["logits"].index_select(0, torch.tensor(idx, device=self.dev))
+            full = full.index_copy(0, torch.tensor(agents, device=self.dev), rows)
+            keys: list = [[None] * (1 + C + H) for _ in range(self.B)]
+            for i, b in zip(idx, agents):
+                keys[b] = decs[i].keys(C, H)
+            active = [False] * self.B
+            for b in agents:
+                active[b] = True
+            res.append((full, keys, active))
+        return res
+
+
+def _per_step_mean(x: torch.Tensor, steps: torch.Tensor) -> torch.Tensor:
+    """The mean over steps of the mean over the agents active at that step (the losses' reduction)."""
+    if x.numel() == 0:
+        return x.new_zeros(())
+    n_steps = int(steps.max()) + 1
+    count = torch.zeros(n_steps, device=x.device).index_add_(0, steps, torch.ones_like(x))
+    used = count > 0
+    return (x / count[steps]).sum() / used.sum()
 
 
 def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: torch.Tensor, dists: dict,
             mode: str, weights: LossWeights | None = None, generator: torch.Generator | None = None,
-            collect: bool = False) -> dict:
+            collect: bool = False, memo: dict | None = None) -> dict:
     """Run one batch; returns trajectories and (for teacher/sample modes) the losses.
 
     Args:
         tokens: (B, L) instruction ids.
         dists: scan -> :class:`Geodesic`.
         mode: ``teacher``, ``sample`` or ``greedy``.
-        collect: also return ``steps``: per decision, ``(logits, action keys, active)``
-            (see :func:`action_keys`), for strategies that distil or score actions.
+        collect: also return ``steps``: per decision step, ``(logits, action keys, active)``: the
+            (B, 1 + C + H) logits (finished agents' rows at the dtype's minimum), per agent what each
+            position means (``STOP``, a viewpoint id, or None), and which agents were still going.
+        memo: a dict kept across the rollouts of one evaluation: each viewpoint's projected image
+            tokens, made once (only used when the model draws no feature mask, i.e. not training).
 
     Teacher and sample modes also return ``episode_ce`` (B,): each episode's mean
     cross-entropy to the teacher over its steps (its action perplexity is the exp).
+
+    Teacher forcing does not depend on the model's choices, so its whole trajectory is walked
+    first and every step of every agent is scored in one call of the model. Sampled and greedy
+    rollouts call the model once per step, on the agents that are still going.
     """
+    if mode not in ("teacher", "sample", "greedy"):
+        raise ValueError(f"rollout mode {mode!r}: expected teacher, sample or greedy")
     states = env.reset(episodes)
-    text = model.encode_text(tokens)
-    fmask = model.feature_mask(len(states), generator)
-    # Start headings, when the model reads positions in the start frame (ModelConfig.frame).
-    start_frame = [float(e["heading"]) for e in episodes] if getattr(model.cfg, "frame", "world") == "start" else None
-    goals = [e["path"][-1] for e in episodes]
-    il, ht, tl, logps, rewards, alive_mask, steps = [], [], [], [], [], [], []
+    dev = batcher.device
+    text = model.encode_text(tokens.to(dev))
     B = len(states)
-    ce_sum, ce_n = torch.zeros(B), torch.zeros(B)
-    for step in range(env.max_actions):
-        active = [not s.done for s in states]
-        if not any(active):
-            break
-        obs, cands, hists = batcher.build(states, step)
-        if fmask is not None:
-            obs["feat_mask"] = fmask
-        if start_frame:
-            obs["hist_xy"] = torch.from_numpy(np.stack([to_start_frame(obs["hist_xy"][b].numpy(), start_frame[b])
-                                                        for b in range(len(states))]))
-        out = model(text, obs)
-        logits = out["logits"]  # (B, 1 + C + H)
-        if torch.isnan(logits).any():
-            raise FloatingPointError("nan in the action logits")
-        C = obs["cand_mask"].shape[1]
-        teach = [teacher_index(s, cands[b], hists[b], dists[s.scan], goals[b]) for b, s in enumerate(states)]
-        # Map the teacher's candidate index into the padded layout.
-        teach_padded = torch.tensor([t if t <= len(cands[b]) else 1 + C + (t - 1 - len(cands[b])) for b, t in enumerate(teach)])
-        act_mask = torch.tensor(active)
-        if collect:
-            steps.append((logits, action_keys(cands, hists, obs, C), list(active)))
-        if mode != "greedy":
-            ce = F.cross_entropy(logits, teach_padded, reduction="none")
-            ce_sum = ce_sum + ce.detach() * act_mask
-            ce_n = ce_n + act_mask
-            il.append((ce * act_mask).sum() / max(1, act_mask.sum()))
-            ht_t = torch.tensor([history_teacher(hists[b], dists[s.scan], goals[b]) for b, s in enumerate(states)])
-            hce = F.cross_entropy(out["hist_scores"], ht_t, reduction="none")
-            ht.append((hce * act_mask).sum() / max(1, act_mask.sum()))
-            grid = model.grid
-            tgt = []
-            for b, s in enumerate(states):
-                gph = env.graphs[s.scan]
-                tgt.append(target_cell(grid, np.asarray(gph.nodes[s.trajectory[0]]["position"])[:2],
-                                       np.asarray(gph.nodes[goals[b]]["position"])[:2],
-                                       heading=start_frame[b] if start_frame else None))
-            tce = F.cross_entropy(out["target_logits"], torch.tensor(tgt), reduction="none")
-            tl.append((tce * act_mask).sum() / max(1, act_mask.sum()))
-        if mode == "teacher":
-            choice = teach_padded
-        elif mode == "sample":
-            probs = torch.softmax(logits.detach(), dim=-1)
-            choice = torch.multinomial(probs, 1, generator=generator).squeeze(1)
-            logps.append(torch.log_softmax(logits, -1).gather(1, choice[:, None]).squeeze(1))
-        else:
-            choice = logits.argmax(-1)
-        # Distances before the move, for the progress reward (sampled rollouts only).
-        before = [dists[s.scan](s.viewpoint, goals[b]) for b, s in enumerate(states)] if mode == "sample" else []
-        actions = []
+    fmask = model.feature_mask(B, generator)
+    # Start headings, when the model reads positions in the start frame (ModelConfig.frame).
+    start = getattr(model.cfg, "frame", "world") == "start"
+    frames = [float(e["heading"]) if start else None for e in episodes]
+    goals = [e["path"][-1] for e in episodes]
+    teach = mode != "greedy"
+    run = _Rollout(model, batcher, states, text, fmask, frames, goals, dists, teach, memo)
+    cells = None
+    if teach:
+        cells, grid = [], model.grid.cpu()
         for b, s in enumerate(states):
-            k = int(choice[b])
-            if not active[b]:
-                actions.append(None)
-            elif k == 0:
-                actions.append(None)
-            elif k <= C:
-                actions.append(cands[b][k - 1].viewpoint if k - 1 < len(cands[b]) else None)
+            pos = batcher.position
+            cells.append(target_cell(grid, pos(s.scan, s.trajectory[0])[:2], pos(s.scan, goals[b])[:2], heading=frames[b]))
+        cells = torch.tensor(cells, device=dev)
+    per_rec: list[tuple] = []  # (ce, hce, tce, steps, agents) per model call
+    logps, rewards, alive, steps_out = [], [], [], []
+    if mode == "teacher":
+        decs: list[Decision] = []
+        for step in range(env.max_actions):
+            now = run.decisions(step)
+            if not now:
+                break
+            decs += now
+            acts: list = [None] * B
+            for d in now:
+                acts[d.agent] = d.action(d.teacher)
+            env.step(acts)
+        if decs:
+            out, C, H = run.forward(decs)
+            per_rec.append((*run.losses(out, decs, C, cells), decs))
+            if collect:
+                steps_out = run.step_logits(out, decs, C, H)
+    else:
+        for step in range(env.max_actions):
+            now = run.decisions(step)
+            if not now:
+                break
+            out, C, H = run.forward(now)
+            logits = out["logits"]
+            if collect:
+                steps_out += run.step_logits(out, now, C, H)
+            if teach:
+                per_rec.append((*run.losses(out, now, C, cells), now))
+            if mode == "sample":
+                probs = torch.softmax(logits.detach(), dim=-1).cpu()
+                choice = torch.multinomial(probs, 1, generator=generator).squeeze(1)
+                lp = torch.log_softmax(logits, -1).gather(1, choice.to(dev)[:, None]).squeeze(1)
+                rows = torch.tensor([d.agent for d in now], device=dev)
+                logps.append(lp.new_zeros(B).index_copy(0, rows, lp))
             else:
-                hk = k - 1 - C
-                actions.append(hists[b][hk] if hk < len(hists[b]) else None)
-        env.step(actions)
-        if mode == "sample":
-            r = []
-            for b, s in enumerate(states):
-                if not active[b]:
-                    r.append(0.0)
-                elif actions[b] is None:
-                    r.append(2.0 if before[b] < 3.0 else -2.0)
+                choice = logits.argmax(-1).cpu()
+            acts = [None] * B
+            for d, k in zip(now, choice.tolist()):
+                if k == 0:
+                    continue
+                if k <= C:
+                    acts[d.agent] = d.cands[k - 1].viewpoint if k - 1 < len(d.cands) else None
                 else:
-                    r.append(before[b] - dists[s.scan](s.viewpoint, goals[b]))
-            rewards.append(torch.tensor(r))
-            alive_mask.append(act_mask.float())
+                    hk = k - 1 - C
+                    acts[d.agent] = d.hist[hk] if hk < len(d.hist) else None
+            before = [dists[s.scan](s.viewpoint, goals[b]) for b, s in enumerate(states)] if mode == "sample" else []
+            active = [not s.done for s in states]
+            env.step(acts)
+            if mode == "sample":
+                r = []
+                for b, s in enumerate(states):
+                    if not active[b]:
+                        r.append(0.0)
+                    elif acts[b] is None:
+                        r.append(2.0 if before[b] < 3.0 else -2.0)
+                    else:
+                        r.append(before[b] - dists[s.scan](s.viewpoint, goals[b]))
+                rewards.append(torch.tensor(r, device=dev))
+                alive.append(torch.tensor(active, dtype=torch.float32, device=dev))
     for s in states:
         s.done = True
     result = {"trajectories": [list(s.trajectory) for s in states], "states": states}
     if collect:
-        result["steps"] = steps
-    if mode == "greedy":
+        result["steps"] = steps_out
+    if not teach:
         return result
-    result["episode_ce"] = ce_sum / ce_n.clamp(min=1)
+    zero = torch.zeros((), device=dev)
+    if per_rec:
+        ce, hce, tce = (torch.cat([r[i] for r in per_rec]) for i in range(3))
+        decs_all = [d for r in per_rec for d in r[3]]
+        steps = torch.tensor([d.step for d in decs_all], device=dev)
+        agents = torch.tensor([d.agent for d in decs_all], device=dev)
+        IL, HT, T = _per_step_mean(ce, steps), _per_step_mean(hce, steps), _per_step_mean(tce, steps)
+        ce_sum = torch.zeros(B, device=dev).index_add_(0, agents, ce.detach())
+        ce_n = torch.zeros(B, device=dev).index_add_(0, agents, torch.ones_like(ce))
+    else:
+        IL = HT = T = zero
+        ce_sum = ce_n = torch.zeros(B, device=dev)
+    result["episode_ce"] = (ce_sum / ce_n.clamp(min=1)).cpu()
     w = weights or LossWeights()
-    IL = torch.stack(il).mean() if il else torch.zeros(())
-    HT = torch.stack(ht).mean() if ht else torch.zeros(())
-    T = torch.stack(tl).mean() if tl else torch.zeros(())
     if mode == "sample" and logps:
         R = torch.stack(rewards)  # (T, B)
-        M = torch.stack(alive_mask)
+        M = torch.stack(alive)
         returns = torch.zeros_like(R)
-        acc = torch.zeros(B)
+        acc = torch.zeros(B, device=dev)
         for t in range(R.shape[0] - 1, -1, -1):
             acc = R[t] + 0.9 * acc * M[t]
             returns[t] = acc
@@ -292,6 +473,9 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
         pg = -(torch.stack(logps) * adv).sum() / M.sum().clamp(min=1)
         result["losses"] = {"rl": IL + pg, "ht": HT, "target": T}
         result["loss"] = w.rl * (IL + pg) + w.ht * HT + w.target * T
+    elif mode == "sample":
+        result["losses"] = {"rl": IL, "ht": HT, "target": T}
+        result["loss"] = w.rl * IL + w.ht * HT + w.target * T
     else:
         result["losses"] = {"il": IL, "ht": HT, "target": T}
         result["loss"] = w.il * IL + w.ht * HT + w.target * T

@@ -121,10 +121,12 @@ def evaluate(model, env: NavEnv, batcher: Batcher, tok, episodes: list[dict], ba
         items = items[:limit]
     dists = {s: Geodesic(env.graphs[s]) for s in sorted({it["scan"] for it in items})}
     per, traj = [], []
-    with torch.no_grad():
+    memo: dict = {}  # viewpoint -> its projected image tokens, made once per evaluation (the weights are fixed here)
+    with torch.inference_mode():
         for i in range(0, len(items), batch_size):
             chunk = items[i : i + batch_size]
-            out = rollout(_unwrap(model), env, batcher, chunk, encode_batch(tok, chunk, blind, "cpu"), dists, "greedy")
+            out = rollout(_unwrap(model), env, batcher, chunk, encode_batch(tok, chunk, blind, "cpu"), dists, "greedy",
+                          memo=memo)
             for it, path, st in zip(chunk, out["trajectories"], out["states"]):
                 g = env.graphs[it["scan"]]
                 per.append(episode_metrics(g, dists[it["scan"]], path, it["path"]))
@@ -162,17 +164,22 @@ class IterationLoss(torch.nn.Module):
 
 def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps: list[dict], out: Path,
           val: dict[str, list[dict]] | None = None, progress: bool = True, log_path: Path | None = None,
-          stop_after: int | None = None) -> dict:
+          stop_after: int | None = None, device: str = "cpu") -> dict:
     """Train (or resume) the navigator; writes ``out`` (the checkpoint) and a JSONL log beside it.
 
     Args:
         stop_after: stop after this many iterations of this call (to test resuming).
+        device: where the model runs (``cpu``, ``cuda``; under torchrun on GPUs each rank takes ``cuda:LOCAL_RANK``).
     """
     world, rank = _dist_info()
+    dev = torch.device(device)
+    if world > 1 and dev.type == "cuda":
+        dev = torch.device("cuda", int(os.environ.get("LOCAL_RANK", "0")))
+        torch.cuda.set_device(dev)
     if world > 1 and not torch.distributed.is_initialized():
-        torch.distributed.init_process_group("nccl" if torch.cuda.is_available() else "gloo")
+        torch.distributed.init_process_group("nccl" if dev.type == "cuda" else "gloo")
     set_seed(cfg.seed)
-    nav = Navigator(model_cfg)
+    nav = Navigator(model_cfg).to(dev)
     optim = torch.optim.AdamW(nav.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     start = 0
     out = Path(out)
@@ -184,8 +191,9 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
         start = state["step"]
     step_loss = IterationLoss(nav)
     if world > 1:
-        step_loss = torch.nn.parallel.DistributedDataParallel(step_loss, find_unused_parameters=True)
-    batcher = Batcher(env, model_cfg.feat_dim)
+        step_loss = torch.nn.parallel.DistributedDataParallel(step_loss, find_unused_parameters=True,
+                                                              device_ids=[dev.index] if dev.type == "cuda" else None)
+    batcher = Batcher(env, model_cfg.feat_dim, str(dev))
     items = instructions_of(train_eps)
     dists = {s: Geodesic(env.graphs[s]) for s in sorted({it["scan"] for it in items})}
     log_path = log_path or out.with_suffix(".jsonl")

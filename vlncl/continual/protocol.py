@@ -78,7 +78,7 @@ class Run:
     """Everything one protocol run needs, loaded and checked up front (bad input fails before any training)."""
 
     def __init__(self, method: str, split: str, inp, base_checkpoint: str | Path, cfg: ContinualConfig,
-                 seed: int = 0, params: dict | None = None):
+                 seed: int = 0, params: dict | None = None, device: str = "cpu"):
         from ..agent.model import ModelConfig, Navigator
         from ..agent.pipeline import build_env
         from ..agent.rollout import Batcher, LossWeights
@@ -111,6 +111,7 @@ class Run:
             self.model.load_state_dict(state["model"])
         except RuntimeError as e:
             raise VlnclError(f"{self.base}: its weights do not fit the model it names ({str(e).splitlines()[0]})") from None
+        self.model.to(device)
         path = inp.data / f"R2R_{SPLITS[split]}.json"
         eps = load_episodes(path, self.env.graphs)
         if not eps:
@@ -137,7 +138,7 @@ class Run:
         items = [t for d in self.domains for t in expand_instructions(d.adapt)]
         scans = sorted({e["scan"] for e in eps} | {e["scan"] for e in self.test})
         self.dists = {s: Geodesic(self.env.graphs[s]) for s in scans}
-        self.batcher = Batcher(self.env, self.mcfg.feat_dim)
+        self.batcher = Batcher(self.env, self.mcfg.feat_dim, device)
         self.ctx = Context(self.model, self.env, self.batcher, self.tok, self.dists, LossWeights(), cfg,
                            self.domains, {t["instr_id"]: t for t in items})
         self.strategy = self.strategy_cls(self.ctx, self.params)

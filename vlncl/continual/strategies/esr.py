@@ -79,7 +79,7 @@ class EpisodicSelfReplay(Strategy):
                 pos = [k for k, key in enumerate(keys[b]) if key is not None and key in q]
                 if not pos:
                     continue
-                tq = torch.tensor([q[keys[b][k]] for k in pos])
+                tq = torch.tensor([q[keys[b][k]] for k in pos], device=logits.device)
                 tq = tq / tq.sum()
                 logp = torch.log_softmax(logits[b, pos] / T, -1)
                 terms.append((tq * (tq.clamp(min=1e-12).log() - logp)).sum())
