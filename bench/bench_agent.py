@@ -6,7 +6,9 @@
 
 Training: ``--iterations`` optimiser steps of a fresh model on the preset's train
 episodes (after 3 untimed warm-up steps, which fill the feature memo for both
-sides alike). Evaluation: greedy rollouts of the preset's base checkpoint
+sides alike), and as many steps of the trained base agent resumed from its
+checkpoint (its sampled episodes are as long as late training's, a fresh
+model's are shorter). Evaluation: greedy rollouts of the preset's base checkpoint
 (``runs/base-<preset>-seed0/model.pt``, made by train-base if missing) on the
 first ``--eval-episodes`` val_unseen instructions; its SR is printed too, and
 must agree between the two sides. ``--against REV`` runs the same measurement
@@ -65,6 +67,17 @@ def measure(a) -> dict:
         train(mcfg, cfg(a.iterations), env, tok, eps["train"], Path(d) / "ck.pt", progress=False)
         train_s = time.perf_counter() - t
     st = load_checkpoint(base)
+    # Training iterations of the trained agent (its sampled episodes are as long as late training's): resume a
+    # copy of the base checkpoint for a.iterations more steps.
+    with tempfile.TemporaryDirectory() as d:
+        import shutil
+
+        shutil.copy(base, Path(d) / "ck.pt")
+        done = int(st["step"])
+        t = time.perf_counter()
+        train(ModelConfig(**st["model_config"]), cfg(done + a.iterations), env, tok, eps["train"], Path(d) / "ck.pt",
+              progress=False)
+        trained_s = time.perf_counter() - t
     model = Navigator(ModelConfig(**st["model_config"]))
     model.load_state_dict(st["model"])
     batcher = Batcher(env, model.cfg.feat_dim)
@@ -73,7 +86,8 @@ def measure(a) -> dict:
     m, _ = evaluate(model, env, batcher, tok, eps["val_unseen"], limit=a.eval_episodes)
     eval_s = time.perf_counter() - t
     return {"vlncl": str(Path(vlncl.__file__).parent.parent), "threads": torch.get_num_threads(),
-            "train_s_per_it": round(train_s / a.iterations, 4), "eval_episodes_per_s": round(a.eval_episodes / eval_s, 2),
+            "train_s_per_it": round(train_s / a.iterations, 4), "trained_s_per_it": round(trained_s / a.iterations, 4),
+            "eval_episodes_per_s": round(a.eval_episodes / eval_s, 2),
             "eval_sr": round(m["sr"], 3)}
 
 
@@ -166,12 +180,14 @@ def main() -> None:
     mine, theirs = compare(__file__, a.against, args, a.rounds)
     best = lambda rows, k, f: f(r[k] for r in rows)  # noqa: E731
     tr_new, tr_old = best(mine, "train_s_per_it", min), best(theirs, "train_s_per_it", min)
+    tt_new, tt_old = best(mine, "trained_s_per_it", min), best(theirs, "trained_s_per_it", min)
     ev_new, ev_old = best(mine, "eval_episodes_per_s", max), best(theirs, "eval_episodes_per_s", max)
     print(json.dumps({"this": mine, a.against: theirs}))
     print(f"\n{a.preset} preset, torch threads {mine[0]['threads']}, best of {a.rounds} alternating rounds; "
           f"{a.against} = {commit_of(a.against)}, this = {commit_of('HEAD')}{' + changes' if _dirty() else ''}")
     print(f"| measure | {a.against} | this | ratio |\n|---|---|---|---|")
-    print(f"| training s / iteration | {tr_old:.3f} | {tr_new:.3f} | {tr_old / tr_new:.2f}x |")
+    print(f"| training s / iteration, a fresh model (iterations 4-{3 + a.iterations}) | {tr_old:.3f} | {tr_new:.3f} | {tr_old / tr_new:.2f}x |")
+    print(f"| training s / iteration, the trained base agent resumed | {tt_old:.3f} | {tt_new:.3f} | {tt_old / tt_new:.2f}x |")
     print(f"| evaluation episodes / s | {ev_old:.1f} | {ev_new:.1f} | {ev_new / ev_old:.2f}x |")
     print(f"| evaluation SR ({a.eval_episodes} val_unseen instructions) | {theirs[0]['eval_sr']} | {mine[0]['eval_sr']} | |")
 

@@ -328,6 +328,26 @@ class _Rollout:
         return res
 
 
+def _split_by_step(decs: list[Decision], parts: int = 2) -> list[list[Decision]]:
+    """Cut a teacher-forced trajectory's decisions (in step order) at step boundaries into about equal parts.
+
+    Each part pads its history and candidates to its own longest, not the whole rollout's: the early
+    steps have short histories. A part only refers back to earlier parts' panoramas.
+    """
+    if len(decs) < 2 * parts:
+        return [decs] if decs else []
+    out, start = [], 0
+    for k in range(1, parts):
+        cut = k * len(decs) // parts
+        while cut < len(decs) and cut > start and decs[cut].step == decs[cut - 1].step:
+            cut += 1
+        if start < cut < len(decs):
+            out.append(decs[start:cut])
+            start = cut
+    out.append(decs[start:])
+    return out
+
+
 def _per_step_mean(x: torch.Tensor, steps: torch.Tensor) -> torch.Tensor:
     """The mean over steps of the mean over the agents active at that step (the losses' reduction)."""
     if x.numel() == 0:
@@ -357,7 +377,8 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
     cross-entropy to the teacher over its steps (its action perplexity is the exp).
 
     Teacher forcing does not depend on the model's choices, so its whole trajectory is walked
-    first and every step of every agent is scored in one call of the model. Sampled and greedy
+    first and its steps are scored in two calls of the model (early and late steps, each padded
+    to its own longest history). Sampled and greedy
     rollouts call the model once per step, on the agents that are still going.
     """
     if mode not in ("teacher", "sample", "greedy"):
@@ -393,11 +414,11 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
             for d in now:
                 acts[d.agent] = d.action(d.teacher)
             env.step(acts)
-        if decs:
-            out, C, H = run.forward(decs)
-            per_rec.append((*run.losses(out, decs, C, cells), decs))
+        for part in _split_by_step(decs):
+            out, C, H = run.forward(part)
+            per_rec.append((*run.losses(out, part, C, cells), part))
             if collect:
-                steps_out = run.step_logits(out, decs, C, H)
+                steps_out += run.step_logits(out, part, C, H)
     else:
         for step in range(env.max_actions):
             now = run.decisions(step)
