@@ -54,6 +54,11 @@ BAD = [
     (["run-continual", "--method", "dual-sr", "--set", "beta=-0.5"], "beta"),
     (["run-continual", "--method", "dual-sr", "--set", "beta=true"], "beta"),
     (["run-continual", "--method", "ewc", "--set", "fisher_batches=2.5"], "fisher_batches"),
+    (["train-base", "--threads", "-1"], "--threads"),
+    (["evaluate", "--checkpoint", "random", "--out", "e.json", "--threads", "2.5"], "--threads"),
+    (["train-base", "--device", "tpu"], "--device"),
+    (["render-features", "--device", "cuda:x"], "--device"),
+    (["run-continual", "--device", "cuda:7"], "--device"),  # no CUDA on the test machines; with one, no cuda:7
     (["nosuch-command"], "invalid choice"),
 ]
 

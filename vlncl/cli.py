@@ -176,6 +176,7 @@ def cmd_render_features(a: argparse.Namespace) -> int:
     from .features.encoders import Encoder
     from .features.extract import render_features
 
+    device = _compute(a)  # a bad --device fails before anything is built
     preset = get_preset(a.preset)
     scenes = Path(a.scenes) if a.scenes else scenes_for(preset, a.workdir, progress=not a.quiet)
     res = a.resolution or preset.resolution
@@ -186,7 +187,7 @@ def cmd_render_features(a: argparse.Namespace) -> int:
         from .features.extract import list_jobs
 
         out = features_path(a.workdir, list_jobs(scenes)[1], a.encoder, res, vfov)
-    enc = Encoder(a.encoder, backend=a.encoder_backend, device=_compute(a))
+    enc = Encoder(a.encoder, backend=a.encoder_backend, device=device)
     summary = render_features(scenes, out, enc, resolution=res, vfov=vfov, workers=a.workers, shard=a.shard,
                               progress=not a.quiet)
     print(json.dumps(summary))
