@@ -251,7 +251,7 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
     from .agent.model import ModelConfig, Navigator
     from .agent.pipeline import PRESET_TRAIN, build_env, prepare, write_json
     from .agent.rollout import Batcher
-    from .agent.trainer import evaluate, load_checkpoint
+    from .agent.trainer import check_features, evaluate, load_checkpoint
     from .data.r2r import load_episodes
     from .data.tokenizer import Tokenizer
 
@@ -270,6 +270,7 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
     state = load_checkpoint(a.checkpoint)
     mcfg = ModelConfig(**state["model_config"])
     env = build_env(inp, a.observations, state["train_config"].get("max_actions", 15))
+    check_features(a.checkpoint, state, env.obs)
     tok = Tokenizer.load(inp.data / "vocab.txt")
     if len(tok) != mcfg.vocab_size:
         raise VlnclError(f"{a.checkpoint}: vocabulary of {mcfg.vocab_size} words, but {inp.data}/vocab.txt has {len(tok)}")

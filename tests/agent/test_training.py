@@ -148,3 +148,34 @@ def test_ddp_two_processes_stay_in_sync(tiny_data, tiny_dir, tiny_store, tmp_pat
     assert all(torch.equal(a[k], b[k]) for k in a)
     init = ModelConfig(vocab_size=len(Tokenizer.load(tiny_data / "vocab.txt")), hidden=32, heads=4, text_layers=1, cross_layers=1)
     assert init and Path(tmp_path / "ck.pt").is_file()
+
+
+def test_checkpoint_records_its_features_and_refuses_others(setup, tmp_path, tiny_store, tiny_dir, tiny_data, capsys):
+    """A checkpoint names the features it learned from; evaluate refuses a store that differs, naming both."""
+    import shutil
+
+    import h5py
+
+    from vlncl.cli import main
+    from vlncl.features.store import read_settings
+
+    env, tok, eps, mcfg = setup
+    ck = tmp_path / "ck.pt"
+    train(mcfg, _cfg(iterations=1), env, tok, eps, ck, progress=False)
+    rec = load_checkpoint(ck)["extra"]["features"]
+    st = read_settings(tiny_store)
+    assert rec["resolution"] == st["resolution"] and rec["encoder_weights"] == st["encoder_weights"]
+    assert set(rec) >= {"encoder", "encoder_version", "resolution", "vfov", "renderer_version"}
+    other = tmp_path / "other.h5"
+    shutil.copy(tiny_store, other)
+    with h5py.File(other, "r+") as f:
+        f.attrs["vfov"] = 90.0  # as if rendered with another field of view
+    out = tmp_path / "e.json"
+    args = ["evaluate", "--checkpoint", str(ck), "--scenes", str(tiny_dir), "--data", str(tiny_data), "--preset", "tiny",
+            "--split", "val_seen", "--out", str(out), "--workdir", str(tmp_path / "w"), "-q"]
+    rc = main([*args, "--features", str(other)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2 and len(err) == 1, err
+    assert "vfov: checkpoint 60.0, features 90.0" in err[0] and str(other) in err[0] and str(ck) in err[0]
+    assert not out.exists()
+    assert main([*args, "--features", str(tiny_store)]) == 0 and out.is_file()  # its own features are taken

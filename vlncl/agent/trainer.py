@@ -105,6 +105,19 @@ def load_checkpoint(path: Path, mcfg: ModelConfig | None = None) -> dict:
     return state
 
 
+def _where(obs) -> str:
+    """How to name an observation provider's features in a message."""
+    store = getattr(obs, "store", None)
+    return str(store.path) if store is not None else "live rendering"
+
+
+def check_features(path, state: dict, obs) -> None:
+    """Refuse features other than those the checkpoint at ``path`` recorded (see ``check_feature_record``)."""
+    from ..features.observations import check_feature_record
+
+    check_feature_record(path, state.get("extra", {}).get("features"), obs, _where(obs))
+
+
 def _unwrap(model):
     return model.module if hasattr(model, "module") else model
 
@@ -183,8 +196,12 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
     optim = torch.optim.AdamW(nav.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     start = 0
     out = Path(out)
+    from ..features.observations import check_feature_record, feature_record
+
+    features = feature_record(env.obs)
     if out.is_file():
         state = load_checkpoint(out, model_cfg)
+        check_feature_record(out, state.get("extra", {}).get("features"), env.obs, _where(env.obs))
         nav.load_state_dict(state["model"])
         if state["optim"]:
             optim.load_state_dict(state["optim"])
@@ -233,12 +250,12 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
             with open(log_path, "a") as f:
                 f.write(json.dumps(rec) + "\n")
             if it % cfg.ckpt_every == 0 or it == cfg.iterations:
-                save_checkpoint(out, nav, optim, it, cfg, model_cfg, {"eval": last_eval})
+                save_checkpoint(out, nav, optim, it, cfg, model_cfg, {"eval": last_eval, "features": features})
             bar.set_postfix(loss=f"{float(loss.detach()):.3f}", sr=f"{last_eval.get('val_unseen', {}).get('sr', float('nan')):.1f}")
             bar.update()
         if stop_after is not None and done_now >= stop_after:
             break
     bar.close()
     if rank == 0 and it % cfg.ckpt_every != 0:
-        save_checkpoint(out, nav, optim, it, cfg, model_cfg, {"eval": last_eval})
+        save_checkpoint(out, nav, optim, it, cfg, model_cfg, {"eval": last_eval, "features": features})
     return {"iterations": it, "seconds": round(time.perf_counter() - t0, 2), "eval": last_eval, "model": nav}

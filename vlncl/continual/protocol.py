@@ -82,7 +82,7 @@ class Run:
         from ..agent.model import ModelConfig, Navigator
         from ..agent.pipeline import build_env
         from ..agent.rollout import Batcher, LossWeights
-        from ..agent.trainer import load_checkpoint
+        from ..agent.trainer import check_features, load_checkpoint
         from ..data.r2r import domains, expand_instructions, load_episodes
         from ..data.tokenizer import Tokenizer
         from ..metrics import Geodesic
@@ -99,6 +99,7 @@ class Run:
         self.mcfg = ModelConfig(**state["model_config"])
         self.max_actions = int(state.get("train_config", {}).get("max_actions", 15))
         self.env = build_env(inp, "store", self.max_actions)
+        check_features(self.base, state, self.env.obs)
         self.tok = Tokenizer.load(inp.data / "vocab.txt")
         if len(self.tok) != self.mcfg.vocab_size:
             raise VlnclError(f"{self.base}: made for a vocabulary of {self.mcfg.vocab_size} words, "

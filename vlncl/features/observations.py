@@ -24,6 +24,44 @@ class ObservationProvider(Protocol):
         """(36, D) float32 features of one viewpoint."""
 
 
+# What a checkpoint records of the features it was trained on; evaluating or continuing it on features
+# that differ in any of these is refused (the agent would read numbers from another network or view).
+FEATURE_RECORD = ("encoder", "encoder_dim", "encoder_weights", "encoder_version", "resolution", "vfov", "renderer_version")
+
+
+def feature_record(obs) -> dict:
+    """The :data:`FEATURE_RECORD` settings of an observation provider's features (those it knows)."""
+    if isinstance(obs, StoreObservations):
+        st = obs.store.settings
+    elif isinstance(obs, LiveObservations):
+        from ..sim.render import RENDERER_VERSION
+
+        st = {**obs.encoder.describe(), "resolution": obs.resolution, "vfov": obs.vfov, "renderer_version": RENDERER_VERSION}
+    else:
+        st = getattr(obs, "settings", {}) or {}
+    return {k: st[k] for k in FEATURE_RECORD if k in st}
+
+
+def check_feature_record(ckpt, recorded: dict | None, obs, where: str) -> None:
+    """Refuse features that differ from those a checkpoint was trained on, naming both sides.
+
+    ``recorded`` is the checkpoint's record (None: a checkpoint from before records, taken as it is);
+    ``where`` names the features in the message (a store path, or ``live rendering``).
+    """
+    if not recorded:
+        return
+    now = feature_record(obs)
+    diff = [f"{k}: checkpoint {recorded[k]!r}, features {now[k]!r}" for k in FEATURE_RECORD
+            if k in recorded and k in now and _norm(recorded[k]) != _norm(now[k])]
+    if diff:
+        raise VlnclError(f"{ckpt}: trained on other features than {where} ({'; '.join(diff)}); "
+                         "give the features it was trained on (--features), or retrain")
+
+
+def _norm(v):
+    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else str(v)
+
+
 class StoreObservations:
     """Features from an HDF5 store (checked against the expected settings, if given)."""
 
