@@ -396,8 +396,9 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
 def _took(t: float) -> str:
     import time
 
-    s = time.perf_counter() - t
-    return f"{int(s // 60)} min {s % 60:02.0f} s" if s >= 60 else f"{s:.0f} s"
+    from .agent.pipeline import wall_time
+
+    return wall_time(time.perf_counter() - t)
 
 
 def cmd_report(a: argparse.Namespace) -> int:

@@ -44,8 +44,7 @@ def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, fe
 
     def took(stage, t, built):
         if timings is not None:
-            s = time.perf_counter() - t
-            timings[stage] = (f"{int(s // 60)} min {s % 60:02.0f} s" if s >= 60 else f"{s:.0f} s") if built else "cached"
+            timings[stage] = wall_time(time.perf_counter() - t) if built else "cached"
 
     from ..data.episodes import EpisodeConfig, make_episodes
     from ..features.extract import list_jobs, render_features
@@ -66,22 +65,23 @@ def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, fe
         except OSError:
             st = {}  # not HDF5: opening the store later says so, naming the file
         res, vfov, encoder = int(st.get("resolution", res)), float(st.get("vfov", vfov)), str(st.get("encoder", encoder))
-    t = time.perf_counter()
-    if need_features and not feats.is_file():
+    t, build = time.perf_counter(), need_features and not feats.is_file()
+    if build:
         from ..features.encoders import Encoder
 
         render_features(sc, feats, Encoder(encoder), resolution=res, vfov=vfov, workers=2, progress=progress)
-        took("features", t, True)
-    else:
-        took("features", t, False)
+    took("features", t, build)
     dd = Path(data) if data else workdir / "data" / f"{sc.name}-{preset_name}-seed{seed}"
-    t = time.perf_counter()
-    if not (dd / "R2R_train.json").is_file():
+    t, build = time.perf_counter(), not (dd / "R2R_train.json").is_file()
+    if build:
         make_episodes(sc, dd, EpisodeConfig.for_preset(preset_name, seed=seed), progress=progress)
-        took("episodes", t, True)
-    else:
-        took("episodes", t, False)
+    took("episodes", t, build)
     return Inputs(sc, feats, dd, res, vfov, encoder)
+
+
+def wall_time(seconds: float) -> str:
+    """A stage's wall time as printed in the stage timings: ``37 s``, ``14 min 05 s``."""
+    return f"{int(seconds // 60)} min {seconds % 60:02.0f} s" if seconds >= 60 else f"{seconds:.0f} s"
 
 
 def build_env(inp: Inputs, observations: str = "store", max_actions: int = 15):

@@ -80,6 +80,14 @@ class Decision:
             return self.cands[k - 1].viewpoint
         return self.hist[k - 1 - len(self.cands)]
 
+    def padded_action(self, k: int, C: int) -> str | None:
+        """The viewpoint that index ``k`` of the padded layout [stop, C candidates, history] means (None: stop or padding)."""
+        if k == 0:
+            return None
+        if k <= C:
+            return self.cands[k - 1].viewpoint if k - 1 < len(self.cands) else None
+        return self.hist[k - 1 - C] if k - 1 - C < len(self.hist) else None
+
     def keys(self, C: int, H: int) -> list[str | None]:
         """What each position of a padded action space of C candidates and H history slots means."""
         row = [STOP] + [c.viewpoint for c in self.cands] + [None] * (C - len(self.cands))
@@ -440,13 +448,7 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
                 choice = logits.argmax(-1).cpu()
             acts = [None] * B
             for d, k in zip(now, choice.tolist()):
-                if k == 0:
-                    continue
-                if k <= C:
-                    acts[d.agent] = d.cands[k - 1].viewpoint if k - 1 < len(d.cands) else None
-                else:
-                    hk = k - 1 - C
-                    acts[d.agent] = d.hist[hk] if hk < len(d.hist) else None
+                acts[d.agent] = d.padded_action(k, C)
             before = [dists[s.scan](s.viewpoint, goals[b]) for b, s in enumerate(states)] if mode == "sample" else []
             active = [not s.done for s in states]
             env.step(acts)

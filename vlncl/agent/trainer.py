@@ -94,7 +94,8 @@ def load_checkpoint(path: Path, mcfg: ModelConfig | None = None) -> dict:
     try:
         state = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as e:  # unpickling errors come in many types
-        raise VlnclError(f"{path}: not a readable vlncl checkpoint ({type(e).__name__}: {e})") from None
+        first = (str(e).strip().splitlines() or [""])[0]  # torch's unpickling messages run to a dozen lines
+        raise VlnclError(f"{path}: not a readable vlncl checkpoint ({type(e).__name__}: {first})") from None
     if mcfg is not None:
         # A field the checkpoint predates takes its default (new fields default to the old behaviour).
         defaults = asdict(ModelConfig(vocab_size=mcfg.vocab_size))
@@ -196,12 +197,12 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
     optim = torch.optim.AdamW(nav.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     start = 0
     out = Path(out)
-    from ..features.observations import check_feature_record, feature_record
+    from ..features.observations import feature_record
 
     features = feature_record(env.obs)
     if out.is_file():
         state = load_checkpoint(out, model_cfg)
-        check_feature_record(out, state.get("extra", {}).get("features"), env.obs, _where(env.obs))
+        check_features(out, state, env.obs)
         nav.load_state_dict(state["model"])
         if state["optim"]:
             optim.load_state_dict(state["optim"])
