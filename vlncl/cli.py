@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 
 from .errors import VlnclError
+from .io import check_out_dir, check_out_file, check_own_file, is_png
 from .values import count, real
 
 DEFAULT_WORKDIR = "vlncl-work"
@@ -23,7 +24,13 @@ def _add_common(p: argparse.ArgumentParser, preset: bool = False) -> None:
     if preset:
         p.add_argument("--preset", default="default", choices=["tiny", "default", "paper"],
                        help="sizes and budgets: tiny (tests, minutes on a CPU), default (CPU benchmark), paper (GPU)")
+    _add_verbosity(p)
+
+
+def _add_verbosity(p: argparse.ArgumentParser) -> None:
     p.add_argument("-q", "--quiet", action="store_true", help="no progress bars or info logs")
+    p.add_argument("-v", "--verbose", action="store_true",
+                   help="on an error, also print what the library underneath said (torch, h5py, MuJoCo, json)")
 
 
 def _add_compute(p: argparse.ArgumentParser, what: str = "the model") -> None:
@@ -88,13 +95,13 @@ def cmd_build_scenes(a: argparse.Namespace) -> int:
             raise VlnclError("give either --set or --from-mesh, not both")
         if not a.scene_id:
             raise VlnclError("--from-mesh needs --scene-id ID")
-        out = Path(a.out or Path(a.workdir) / "scenes" / "custom")
+        out = check_out_dir(a.out or Path(a.workdir) / "scenes" / "custom")
         d = build_from_mesh(a.from_mesh, a.scene_id, out, up=a.up, scale=a.scale, seed=a.seed or 0)
         print(f"wrote {d}")
         return 0
     name = a.set or "default"
     get_set(name)  # fail early on an unknown name
-    out = Path(a.out) if a.out else default_scene_dir(a.workdir, name, a.seed)
+    out = check_out_dir(a.out) if a.out else default_scene_dir(a.workdir, name, a.seed)
     workers = a.workers if a.workers else 1
     build_set(name, out, seed=a.seed, workers=workers, progress=not a.quiet)
     n = len((out / "scenes.txt").read_text().split())
@@ -104,21 +111,32 @@ def cmd_build_scenes(a: argparse.Namespace) -> int:
 
 def _trajectory_and_reference(traj_file: str, instr_id: str, data_dir: str | None):
     """(agent path, reference path or None, instruction text or None) of one instruction id."""
-    from .io import read_json
+    from .io import check_shape, read_json
 
     obj = read_json(traj_file, "trajectory file")
-    items = obj["trajectories"] if isinstance(obj, dict) else obj
-    match = [t for t in items if t.get("instr_id") == instr_id]
+    # An evaluate output ({"trajectories": [...]}) or an R2R submission file ([...]): [{instr_id, trajectory}]
+    # with each step [viewpoint, heading, elevation].
+    items = check_shape(obj["trajectories"] if isinstance(obj, dict) and "trajectories" in obj else obj,
+                        [{"instr_id": (str, int), "trajectory": [list]}], traj_file,
+                        "trajectories" if isinstance(obj, dict) else "")
+    match = [t for t in items if str(t["instr_id"]) == instr_id]
     if not match:
         raise VlnclError(f"{traj_file}: no trajectory with instr_id {instr_id!r}")
-    path = [step[0] for step in match[0]["trajectory"]]
+    steps = match[0]["trajectory"]
+    for k, step in enumerate(steps):
+        if not step or not isinstance(step[0], str):
+            raise VlnclError(f"{traj_file}: instr_id {instr_id}: trajectory[{k}]: expected [viewpoint id, heading, "
+                             f"elevation], got {step!r}")
+    path = [step[0] for step in steps]
     ref, text = None, None
     if data_dir:
         pid, _, k = instr_id.rpartition("_")
         for sp in ("train", "val_seen", "val_unseen", "test_unseen"):
             p = Path(data_dir) / f"R2R_{sp}.json"
             if p.is_file():
-                for e in read_json(p):
+                from .data.r2r import EPISODE_SHAPE
+
+                for e in read_json(p, "episode file", [EPISODE_SHAPE]):
                     if str(e["path_id"]) == pid:
                         ref, text = e["path"], e["instructions"][int(k)]
     return path, ref, text
@@ -127,6 +145,7 @@ def _trajectory_and_reference(traj_file: str, instr_id: str, data_dir: str | Non
 def cmd_show_scene(a: argparse.Namespace) -> int:
     from .scenes import draw_map, scene_dir
 
+    check_own_file(a.out, "show-scene", is_png)
     d = scene_dir(a.scenes, a.scene)
     traj = None
     if a.trajectory:
@@ -139,18 +158,17 @@ def cmd_show_scene(a: argparse.Namespace) -> int:
 
 
 def cmd_render_panorama(a: argparse.Namespace) -> int:
-    import json
-
     import cv2
     import numpy as np
 
     from .io import atomic_write_bytes
-    from .scenes import scene_dir
+    from .scenes import read_scene, scene_dir
     from .sim.panorama import depth_to_rgb, labelled_grid
     from .sim.render import PanoramaRenderer
 
+    check_own_file(a.out, "render-panorama", is_png)
     d = scene_dir(a.scenes, a.scene)
-    vps = json.loads((d / "scene.json").read_text())["viewpoints"]
+    vps = read_scene(d)["viewpoints"]
     if a.viewpoint:
         match = [v for v in vps if v["id"] == a.viewpoint]
         if not match:
@@ -177,6 +195,8 @@ def cmd_render_features(a: argparse.Namespace) -> int:
     from .features.extract import render_features
 
     device = _compute(a)  # a bad --device fails before anything is built
+    if a.out:
+        check_out_file(a.out)
     preset = get_preset(a.preset)
     scenes = Path(a.scenes) if a.scenes else scenes_for(preset, a.workdir, progress=not a.quiet)
     res = a.resolution or preset.resolution
@@ -197,6 +217,7 @@ def cmd_render_features(a: argparse.Namespace) -> int:
 def cmd_merge_features(a: argparse.Namespace) -> int:
     from .features.store import merge_stores
 
+    check_out_file(a.out)
     print(f"wrote {merge_stores(a.out, a.inputs)}")
     return 0
 
@@ -206,6 +227,8 @@ def cmd_make_episodes(a: argparse.Namespace) -> int:
     from .data.episodes import EpisodeConfig, make_episodes
 
     preset = get_preset(a.preset)
+    if a.out:
+        check_out_dir(a.out)
     scenes = Path(a.scenes) if a.scenes else scenes_for(preset, a.workdir, progress=not a.quiet)
     cfg = EpisodeConfig.for_preset(a.preset, seed=a.seed)
     for name in ("train_per_scene", "val_seen_per_scene", "unseen_per_scene"):
@@ -220,9 +243,9 @@ def cmd_make_episodes(a: argparse.Namespace) -> int:
 def cmd_dataset_stats(a: argparse.Namespace) -> int:
     from .data.stats import dataset_stats, draw_histograms, format_stats
 
+    out = check_own_file(a.out if a.out else Path(a.data) / "stats.png", "dataset-stats", is_png)
     st = dataset_stats(a.data)
     print(format_stats(st))
-    out = Path(a.out) if a.out else Path(a.data) / "stats.png"
     draw_histograms(st, out)
     print(f"histograms: {out}")
     return 0
@@ -232,13 +255,14 @@ def cmd_train_base(a: argparse.Namespace) -> int:
     import json
 
     from .agent.pipeline import base_checkpoint_path, prepare, split_overrides, train_base
+    from .agent.trainer import rank0_first
 
     sets = _parse_sets(a.set)
     split_overrides(sets)  # a bad --set fails before anything is built
     device = _compute(a)
-    inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed, progress=not a.quiet,
-                  need_features=a.observations == "store")
-    out = Path(a.out) if a.out else base_checkpoint_path(a.workdir, a.preset, a.seed, a.blind)
+    out = check_out_file(a.out) if a.out else base_checkpoint_path(a.workdir, a.preset, a.seed, a.blind)
+    inp = rank0_first(lambda: prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed,
+                                      progress=not a.quiet, need_features=a.observations == "store"), device)
     r = train_base(inp, a.preset, out, seed=a.seed, blind=a.blind, iterations=a.iterations,
                    observations=a.observations, progress=not a.quiet, frame=a.frame, sets=sets, device=device)
     print(json.dumps({"checkpoint": str(out), "iterations": r["iterations"], "seconds": r["seconds"], "eval": r["eval"]}, indent=1))
@@ -248,14 +272,16 @@ def cmd_train_base(a: argparse.Namespace) -> int:
 def cmd_evaluate(a: argparse.Namespace) -> int:
     import json
 
-    from .agent.model import ModelConfig, Navigator
-    from .agent.pipeline import PRESET_TRAIN, build_env, prepare, write_json
+    from .agent.pipeline import build_env, prepare, write_json
     from .agent.rollout import Batcher
-    from .agent.trainer import check_features, evaluate, load_checkpoint
+    from .agent.trainer import check_features, evaluate, load_checkpoint, load_navigator
     from .data.r2r import load_episodes
     from .data.tokenizer import Tokenizer
 
     device = _compute(a)
+    check_own_file(a.out, "evaluate", _is_evaluation)
+    if a.checkpoint != "random":
+        load_checkpoint(a.checkpoint)  # a bad checkpoint fails before anything is built
     inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed, progress=not a.quiet,
                   need_features=a.observations == "store")
     if a.checkpoint == "random":
@@ -268,23 +294,29 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
         print(json.dumps(metrics, indent=1))
         return 0
     state = load_checkpoint(a.checkpoint)
-    mcfg = ModelConfig(**state["model_config"])
-    env = build_env(inp, a.observations, state["train_config"].get("max_actions", 15))
+    model = load_navigator(a.checkpoint, state, device)
+    mcfg = model.cfg
+    env = build_env(inp, a.observations, state.get("train_config", {}).get("max_actions", 15))
     check_features(a.checkpoint, state, env.obs)
     tok = Tokenizer.load(inp.data / "vocab.txt")
     if len(tok) != mcfg.vocab_size:
         raise VlnclError(f"{a.checkpoint}: vocabulary of {mcfg.vocab_size} words, but {inp.data}/vocab.txt has {len(tok)}")
-    model = Navigator(mcfg)
-    model.load_state_dict(state["model"])
-    model.to(device)
     eps = load_episodes(inp.data / f"R2R_{a.split}.json", env.graphs)
     metrics, traj = evaluate(model, env, Batcher(env, mcfg.feat_dim, device), tok, eps,
-                             blind=state["train_config"].get("blind", False))
+                             blind=state.get("train_config", {}).get("blind", False))
     out = Path(a.out)
     write_json(out, {"split": a.split, "checkpoint": str(a.checkpoint), "observations": a.observations, "metrics": metrics,
                      "trajectories": traj})
     print(json.dumps(metrics, indent=1))
     return 0
+
+
+def _is_evaluation(p: Path) -> bool:
+    """Whether a file is an evaluate output (which a rerun may replace)."""
+    from .io import read_json
+
+    obj = read_json(p, "evaluation file")
+    return isinstance(obj, dict) and {"split", "checkpoint", "metrics", "trajectories"} <= set(obj)
 
 
 def _parse_sets(pairs: list[str]) -> dict:
@@ -342,7 +374,8 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
     from .agent.pipeline import base_checkpoint_path, base_is_complete, check_same_inputs, prepare, train_base
     from .continual import PRESET_CONTINUAL, available, get_strategy
     from .continual.protocol import Run, run_continual
-    from .report import table_all_metrics, write_report
+    from .agent.trainer import load_checkpoint
+    from .report import ensure_run_plots, table_all_metrics, write_report
 
     methods = available() if a.methods == "all" else [m.strip() for m in (a.methods or a.method).split(",") if m.strip()]
     for m in methods:
@@ -359,6 +392,17 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
             raise VlnclError(f"--eval-paths must be >= 0 (0 = all), got {a.eval_paths}")
         cfg = replace(cfg, eval_paths=a.eval_paths)
     device = _compute(a)
+    single = len(methods) == 1 and len(seeds) == 1
+    root = check_out_dir(a.out) if a.out else Path(a.workdir) / "runs" / (
+        f"cl-{a.preset}-{a.domains}-{methods[0]}-seed{seeds[0]}" if single else f"cl-{a.preset}-{a.domains}")
+    from .continual.protocol import is_run_entry
+    from .io import refuse_foreign
+
+    # Checked before anything is built: a run folder holds only runs (one, or <method>-seed<N>/ and report/).
+    refuse_foreign(root, "run-continual", is_run_entry if single else lambda p: is_run_entry(p) or (
+        p.is_dir() and any(p.name.startswith(f"{m}-seed") for m in available())))
+    if a.base:
+        load_checkpoint(a.base)  # a bad base checkpoint fails before anything is built
     t0 = time.perf_counter()
     timings: dict[str, str] = {}
     inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=0, progress=not a.quiet, timings=timings)
@@ -373,15 +417,13 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
     else:
         timings["base agent"] = "cached"
     t = time.perf_counter()
-    single = len(methods) == 1 and len(seeds) == 1
-    root = Path(a.out) if a.out else Path(a.workdir) / "runs" / (
-        f"cl-{a.preset}-{a.domains}-{methods[0]}-seed{seeds[0]}" if single else f"cl-{a.preset}-{a.domains}")
     results = []
     for m in methods:
         for sd in seeds:
             out = root if single else root / f"{m}-seed{sd}"
             r = run_continual(Run(m, a.domains, inp, base, cfg, seed=sd, params=params[m], device=device), out,
                               progress=not a.quiet)
+            ensure_run_plots(r, out)
             results.append({**r, "_path": str(out / "results.json")})
     timings["continual"] = _took(t)
     report = write_report(results, root / "report")
@@ -402,8 +444,9 @@ def _took(t: float) -> str:
 
 
 def cmd_report(a: argparse.Namespace) -> int:
-    from .report import load_results, table_transfer, write_report
+    from .report import check_report_out, load_results, table_transfer, write_report
 
+    check_report_out(a.out)
     results = load_results(a.runs)
     path = write_report(results, a.out)
     print(table_transfer(results))
@@ -574,7 +617,7 @@ def build_parser() -> argparse.ArgumentParser:
                                     "with the transfer, max/min and test_unseen tables, and the plots.")
     rp.add_argument("runs", nargs="+", help="run folders or results.json files")
     rp.add_argument("--out", default="vlncl-report", help="output folder (default: ./vlncl-report)")
-    rp.add_argument("-q", "--quiet", action="store_true", help="no info logs")
+    _add_verbosity(rp)
     rp.set_defaults(func=cmd_report)
 
     c = sub.add_parser("check-scenes", help="check scenes: compile, graph, viewpoints on floor, free edges",
@@ -584,6 +627,11 @@ def build_parser() -> argparse.ArgumentParser:
     _add_common(c)
     c.set_defaults(func=cmd_check_scenes)
     return p
+
+
+def _one_line(msg: str) -> str:
+    """An error message on one line (a library's multi-line text is joined)."""
+    return "; ".join(line.strip() for line in msg.splitlines() if line.strip())
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -596,7 +644,13 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(a.func(a) or 0)
     except VlnclError as e:
-        print(f"vlncl: error: {e}", file=sys.stderr)
+        print(f"vlncl: error: {_one_line(str(e))}", file=sys.stderr)
+        if a.verbose:
+            cause, seen = e.__cause__ or e.__context__, set()
+            while cause is not None and id(cause) not in seen:
+                seen.add(id(cause))
+                print(f"vlncl: caused by {type(cause).__name__}: {cause}", file=sys.stderr)
+                cause = cause.__cause__ or cause.__context__
         return e.exit_code
     except KeyboardInterrupt:
         print("vlncl: interrupted", file=sys.stderr)

@@ -23,7 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from .errors import VlnclError
-from .io import atomic_write_json, atomic_write_text, check_id, read_json
+from .io import (NUMBER, Map, Opt, Vec, atomic_write_json, atomic_write_text, check_id, check_out_dir, check_shape,
+                 holds_lock, read_json)
 
 SPLIT_ORDER = ("train_seen", "val_seen", "val_unseen")
 
@@ -48,6 +49,14 @@ def find_results(paths: list[str | Path]) -> list[Path]:
 
 
 REQUIRED = ("method", "split", "seed", "domains", "sr_matrix", "osr_matrix", "metrics", "test_unseen")
+_SCORE = Opt(NUMBER)  # a metric is null where it is undefined (ST of a one-domain stream)
+RESULTS_SHAPE = {
+    "method": str, "split": str, "seed": int, "domains": [str], "sr_matrix": [Vec()], "osr_matrix": [Vec()],
+    "metrics": {**{k: _SCORE for k in ("st", "ut", "bwt", "fwt", "forgetting", "acc")},
+                "max_min": Map(_SCORE)},
+    "test_unseen": {"before": Opt(Map(_SCORE)), "after": Opt(Map(_SCORE))},
+    "fingerprint?": Opt(dict), "config?": Opt(dict),
+}
 
 
 def load_results(paths: list[str | Path]) -> list[dict]:
@@ -58,6 +67,14 @@ def load_results(paths: list[str | Path]) -> list[dict]:
         if missing:
             raise VlnclError(f"{f}: not a run-continual results file (missing {', '.join(missing)})")
         check_id(r["split"], "split (field 'split')", str(f))  # it becomes part of plot file names
+        check_id(r["method"], "method (field 'method')", str(f))  # and of heatmap names
+        check_shape(r, RESULTS_SHAPE, str(f))
+        T = len(r["domains"])
+        for k in ("sr_matrix", "osr_matrix"):
+            if T < 1 or len(r[k]) != T + 1 or any(len(row) != T for row in r[k]):
+                raise VlnclError(f"{f}: field {k!r}: expected {T + 1} rows of {T} scores (the base agent, then one row "
+                                 f"per domain learned, for the {T} domains), got "
+                                 f"{len(r[k])} row(s) of {sorted({len(row) for row in r[k]})}")
         r["_path"] = str(f)
         res.append(r)
     return res
@@ -290,6 +307,18 @@ def _base_curve(r: dict) -> list[float]:
     return [float(R[0, :j].mean()) for j in range(1, T + 1)]
 
 
+def _save(fig, path: Path) -> None:
+    """A figure as PNG, written atomically (a killed run leaves no half-written plot)."""
+    import io
+
+    from .io import atomic_write_bytes
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    _plt().close(fig)
+    atomic_write_bytes(path, buf.getvalue())
+
+
 def plot_curves(results: list[dict], out: Path) -> list[Path]:
     """Figure 2: per split, SR on its seen (train/val seen) or unseen (val unseen) part as domains are learned."""
     plt = _plt()
@@ -317,8 +346,7 @@ def plot_curves(results: list[dict], out: Path) -> list[Path]:
         ax.legend(fontsize=7, ncol=2)
         fig.tight_layout()
         f = out / f"curve_{s}.png"
-        fig.savefig(f)
-        plt.close(fig)
+        _save(fig, f)
         files.append(f)
     return files
 
@@ -337,9 +365,7 @@ def plot_heatmap(r: dict, path: Path) -> Path:
                 ax.text(i, j, f"{R[j, i]:.0f}", ha="center", va="center", fontsize=7, color="w" if R[j, i] < 60 else "k")
     fig.colorbar(im, ax=ax, label="SR (%)")
     fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path)
-    plt.close(fig)
+    _save(fig, path)
     return path
 
 
@@ -350,10 +376,40 @@ def plot_run(r: dict, out: Path) -> list[Path]:
     return plot_curves([r], out) + [plot_heatmap(r, out / "sr_matrix.png")]
 
 
+def run_plot_files(r: dict, out: Path) -> list[Path]:
+    """The files :func:`plot_run` writes for run ``r`` into ``out``."""
+    return [Path(out) / f"curve_{r['split']}.png", Path(out) / "sr_matrix.png"]
+
+
+def ensure_run_plots(r: dict, run_dir: str | Path) -> list[Path]:
+    """Draw a finished run's plots into ``RUN/plots/`` unless they are all there.
+
+    The protocol writes ``results.json`` and nothing after it; the command draws the plots from it.
+    So a run killed between the two gets its plots on the next run (which finds the results and
+    returns at once), and ``vlncl report`` never depends on a run having drawn anything.
+    """
+    out = Path(run_dir) / "plots"
+    files = run_plot_files(r, out)
+    if all(f.is_file() for f in files):
+        return files
+    return plot_run(r, out)
+
+
+def check_report_out(out: str | Path) -> Path:
+    """A report folder: new, or one that holds only what a report writes (report.md, summaries, PNGs)."""
+    from .io import refuse_foreign
+
+    out = check_out_dir(out)
+    refuse_foreign(out, "report", lambda p: p.is_file() and (p.name in ("report.md", "summary.csv", "summary.json")
+                                                            or p.suffix == ".png"))
+    return out
+
+
+@holds_lock("out", "report")
 def write_report(results: list[dict], out: str | Path) -> Path:
     """Writes ``out/report.md`` and its PNGs for results from :func:`load_results`; returns the Markdown path."""
     check_comparable(results)
-    out = Path(out)
+    out = check_report_out(out)
     out.mkdir(parents=True, exist_ok=True)
     curves = plot_curves(results, out)
     heat = []

@@ -49,6 +49,7 @@ def test_train_evaluate_random_and_trajectory_map(tmp_path, capsys):
     # A base checkpoint recorded with other inputs is refused where the default path would pick it up.
     cfg_path = wd / "runs" / "base-tiny-seed0" / "config.json"
     cfg["inputs"]["data"] = str(tmp_path / "other-episodes")
+    cfg["identity"]["data"] = "0" * 16  # inputs are compared by content (a moved work folder is the same inputs)
     cfg_path.write_text(json.dumps(cfg))
     for argv in (["train-base"], ["run-continual"]):
         assert main([*argv, "--preset", "tiny", "--workdir", str(wd), "-q"]) == 2

@@ -179,3 +179,35 @@ def test_checkpoint_records_its_features_and_refuses_others(setup, tmp_path, tin
     assert "vfov: checkpoint 60.0, features 90.0" in err[0] and str(other) in err[0] and str(ck) in err[0]
     assert not out.exists()
     assert main([*args, "--features", str(tiny_store)]) == 0 and out.is_file()  # its own features are taken
+
+
+def test_torchrun_builds_the_inputs_once_from_an_empty_work_folder(tmp_path):
+    """The README's torchrun command from nothing: rank 0 builds the features and episodes, rank 1 waits, both train."""
+    wd = tmp_path / "w"
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    r = subprocess.run([sys.executable, "-m", "torch.distributed.run", "--nproc_per_node=2", "--master_port=29531",
+                        "-m", "vlncl.cli", "train-base", "--preset", "tiny", "--workdir", str(wd), "--iterations", "2",
+                        "--set", "hidden=32", "--set", "cross_layers=1", "-q"],
+                       env=env, capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "Traceback" not in r.stderr
+    ck = wd / "runs" / "base-tiny-seed0" / "model.pt"
+    assert load_checkpoint(ck)["step"] == 2
+    (store,) = (wd / "features").glob("*.h5")
+    from vlncl.features.store import read_settings
+
+    assert read_settings(store)["complete"]
+    assert (next((wd / "data").iterdir()) / "R2R_train.json").is_file()
+    leftovers = [p.name for p in wd.rglob(".*")]
+    assert leftovers == [], leftovers  # no part folders, temporary files or locks left by either rank
+
+
+def test_torchrun_a_failure_on_rank_0_is_one_error_on_every_rank(tmp_path):
+    """Rank 0 fails to build the inputs: every rank exits with the one error line, none waits for ever."""
+    r = subprocess.run([sys.executable, "-m", "torch.distributed.run", "--nproc_per_node=2", "--master_port=29533",
+                        "-m", "vlncl.cli", "train-base", "--preset", "tiny", "--workdir", str(tmp_path / "w"),
+                        "--scenes", str(tmp_path / "nosuch"), "--iterations", "2", "-q"],
+                       env={**os.environ, "OMP_NUM_THREADS": "1"}, capture_output=True, text=True, timeout=300)
+    assert r.returncode != 0
+    errors = [line for line in r.stderr.splitlines() if line.startswith("vlncl: error:")]
+    assert len(errors) == 2 and all("nosuch" in e for e in errors), r.stderr[-2000:]

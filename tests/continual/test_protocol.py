@@ -95,8 +95,13 @@ def test_checkpoint_that_does_not_fit(cl_inputs, cl_base, cl_cfg, tmp_path, caps
     st["model_config"]["vocab_size"] += 5
     bad = tmp_path / "bad.pt"
     torch.save(st, bad)
+    with pytest.raises(VlnclError, match="weights do not fit the model its model_config describes"):
+        Run("finetune", "val_unseen", cl_inputs, bad, cl_cfg)  # the config says 5 more words than the weights hold
+    w = st["model"]["word.weight"]
+    st["model"]["word.weight"] = torch.cat([w, torch.zeros(5, w.shape[1])])
+    torch.save(st, bad)
     with pytest.raises(VlnclError, match="vocabulary of .* words"):
-        Run("finetune", "val_unseen", cl_inputs, bad, cl_cfg)
+        Run("finetune", "val_unseen", cl_inputs, bad, cl_cfg)  # a consistent checkpoint of another vocabulary
     st = torch.load(cl_base, weights_only=True)
     st["model"] = {k: v for k, v in st["model"].items() if not k.startswith("layers.0.")}
     torch.save(st, bad)

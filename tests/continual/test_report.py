@@ -90,3 +90,35 @@ def test_report_bad_input(tmp_path, capsys):
     assert main(["report", str(tmp_path / "r"), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
     assert "not a run-continual results file (missing split" in err and "Traceback" not in err
+
+
+def test_a_run_killed_after_its_results_gets_its_plots(cl_inputs, cl_base, tmp_path, capsys):
+    """results.json is the protocol's last write; the plots come from it, so a rerun draws what a kill left out."""
+    run = tmp_path / "run"
+    args = ["run-continual", "--preset", "tiny", "--method", "finetune", "--iterations", "1", "--base", str(cl_base),
+            "--scenes", str(cl_inputs.scenes), "--features", str(cl_inputs.features), "--data", str(cl_inputs.data),
+            "--out", str(run), "-q"]
+    assert main(args) == 0
+    plots = sorted(p.name for p in (run / "plots").iterdir())
+    assert plots == ["curve_val_unseen.png", "sr_matrix.png"]
+    import shutil
+
+    shutil.rmtree(run / "plots")  # as if killed between results.json and the plots
+    stamp = (run / "results.json").stat().st_mtime_ns
+    assert main(args) == 0
+    assert sorted(p.name for p in (run / "plots").iterdir()) == plots
+    assert (run / "results.json").stat().st_mtime_ns == stamp  # the finished run was not redone
+    capsys.readouterr()
+
+
+def test_the_protocol_does_not_import_the_report():
+    """The package's layers run one way: the protocol writes results, the report reads them."""
+    import ast
+    import inspect
+
+    from vlncl.continual import protocol
+
+    tree = ast.parse(inspect.getsource(protocol))
+    names = [n.module or "" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)]
+    names += [a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names]
+    assert not [n for n in names if n.split(".")[-1] == "report"], names

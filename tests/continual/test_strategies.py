@@ -43,6 +43,10 @@ def test_every_strategy_runs_changes_weights_and_writes_results(method, cl_input
     assert res["test_unseen"]["before"] == pytest.approx(base_test)  # 'before' is the base agent, not the final one
     assert res["test_unseen"]["after"] == pytest.approx(run._evaluate(run.test))  # 'after' is the final weights
     assert res["config"]["iterations"] == cl_cfg.iterations and res["config"]["memory_size"] == cl_cfg.memory_size
+    from vlncl.report import ensure_run_plots
+
+    assert not (tmp_path / method / "plots").exists()  # the protocol writes results; the command draws the plots
+    ensure_run_plots(res, tmp_path / method)
     assert (tmp_path / method / "plots" / "sr_matrix.png").stat().st_size > 1000
     log = [json.loads(line) for line in (tmp_path / method / "log.jsonl").read_text().splitlines()]
     assert len(log) == T * cl_cfg.iterations

@@ -12,6 +12,7 @@ from pathlib import Path
 
 from ..config import features_path, get_preset, scenes_for
 from ..errors import VlnclError
+from ..io import holds_lock
 
 # Per-preset sizes of the model and the training budget.
 PRESET_TRAIN = {
@@ -60,10 +61,7 @@ def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, fe
         # A store given explicitly sets the view settings (a checkpoint trained on it expects them).
         from ..features.store import read_settings
 
-        try:
-            st = read_settings(feats)
-        except OSError:
-            st = {}  # not HDF5: opening the store later says so, naming the file
+        st = read_settings(feats)  # not HDF5: the error names the file
         res, vfov, encoder = int(st.get("resolution", res)), float(st.get("vfov", vfov)), str(st.get("encoder", encoder))
     t, build = time.perf_counter(), need_features and not feats.is_file()
     if build:
@@ -109,6 +107,35 @@ def resolved(inp: Inputs) -> dict:
     return {k: str(v) for k, v in asdict(inp).items()}
 
 
+def _sha(*paths: Path) -> str:
+    import hashlib
+
+    h = hashlib.sha256()
+    for p in paths:
+        h.update(p.name.encode() + b"\0")
+        if p.is_file():
+            h.update(p.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def input_identity(inp: Inputs, episode_files: tuple[str, ...] = ("R2R_train.json",)) -> dict:
+    """What the inputs are, wherever they live: so a work folder can be moved or copied and still be recognised.
+
+    scenes: a hash of the set's ``scene_set.json`` and ``scenes.txt``; features: the store's settings
+    (encoder, weights hash, versions, resolution, VFOV, scene set, dtype; or the live renderer's);
+    data: a hash of the named episode files and the vocabulary.
+    """
+    from ..features.store import SETTINGS_KEYS, read_settings
+
+    if inp.features.is_file():
+        st = read_settings(inp.features)
+        feats = {k: str(st[k]) for k in (*SETTINGS_KEYS, "n_viewpoints") if k in st}
+    else:  # live observations
+        feats = {"encoder": inp.encoder, "resolution": str(inp.resolution), "vfov": str(inp.vfov)}
+    return {"scenes": _sha(inp.scenes / "scene_set.json", inp.scenes / "scenes.txt"), "features": feats,
+            "data": _sha(*(inp.data / f for f in episode_files), inp.data / "vocab.txt")}
+
+
 # Settings that must be above 0 (a model with no heads, or a run of 0 iterations, is not a run).
 POSITIVE = {"hidden", "heads", "cross_layers", "max_text", "max_steps", "grid", "grid_spacing", "iterations",
             "batch_size", "lr", "eval_every", "ckpt_every", "max_actions"}
@@ -150,6 +177,7 @@ def split_overrides(sets: dict) -> tuple[dict, dict, dict]:
     return out["model"], out["train"], out["weights"]
 
 
+@holds_lock("out", "train-base")
 def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool = False, iterations: int | None = None,
                observations: str = "store", progress: bool = True, frame: str | None = None,
                sets: dict | None = None, device: str = "cpu") -> dict:
@@ -184,8 +212,12 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
 
         load_checkpoint(out, mcfg)
     out.parent.mkdir(parents=True, exist_ok=True)
-    write_json(out.parent / "config.json", {"train": json.loads(json.dumps(asdict(tcfg))), "model": asdict(mcfg),
-                                             "inputs": resolved(inp), "preset": preset})
+    import os
+
+    if os.environ.get("RANK", "0") == "0":  # under torchrun only rank 0 writes
+        write_json(out.parent / "config.json", {"train": json.loads(json.dumps(asdict(tcfg))), "model": asdict(mcfg),
+                                                 "inputs": resolved(inp), "identity": input_identity(inp),
+                                                 "preset": preset})
     return train(mcfg, tcfg, env, tok, eps["train"], out, val={"val_seen": eps["val_seen"], "val_unseen": eps["val_unseen"]},
                  progress=progress, device=device)
 
@@ -201,18 +233,21 @@ def check_same_inputs(ckpt: str | Path, inp: Inputs) -> None:
     The default checkpoint path is keyed by preset and seed only, so after the preset's scene set
     changes (default-v1 -> default-v2) an old base agent sits where the new one would go.
     """
-    import json
+    from ..io import Map, read_json
 
     cfg = Path(ckpt).parent / "config.json"
     if not (Path(ckpt).is_file() and cfg.is_file()):
         return
-    try:
-        old = json.loads(cfg.read_text()).get("inputs", {})
-    except json.JSONDecodeError:
-        return
-    now = resolved(inp)
-    diff = [f"{k}: {old[k]} (now {now[k]})" for k in ("scenes", "features", "data")
-            if k in old and Path(old[k]).resolve() != Path(now[k]).resolve()]
+    saved = read_json(cfg, "run config", {"inputs?": Map(str), "identity?": dict})
+    old = saved.get("inputs", {})
+    if "identity" in saved:  # compared by content: a moved or copied work folder is still the same inputs
+        ident = input_identity(inp)
+        diff = [f"{k}: {old.get(k, '?')} (now {getattr(inp, k)})" for k in ("scenes", "features", "data")
+                if saved["identity"].get(k) != ident[k]]
+    else:  # a config.json from before identities: by path
+        now = resolved(inp)
+        diff = [f"{k}: {old[k]} (now {now[k]})" for k in ("scenes", "features", "data")
+                if k in old and Path(old[k]).resolve() != Path(now[k]).resolve()]
     if diff:
         raise VlnclError(f"{ckpt}: trained on other inputs ({'; '.join(diff)}); move it aside, "
                          "or name a checkpoint with --base / --out")

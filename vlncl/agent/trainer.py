@@ -96,6 +96,17 @@ def load_checkpoint(path: Path, mcfg: ModelConfig | None = None) -> dict:
     except Exception as e:  # unpickling errors come in many types
         first = (str(e).strip().splitlines() or [""])[0]  # torch's unpickling messages run to a dozen lines
         raise VlnclError(f"{path}: not a readable vlncl checkpoint ({type(e).__name__}: {first})") from None
+    if not isinstance(state, dict) or not isinstance(state.get("model"), dict) or not isinstance(state.get("model_config"), dict):
+        raise VlnclError(f"{path}: not a vlncl checkpoint (expected a train-base checkpoint: a dict with 'model' "
+                         f"weights and a 'model_config'; got {type(state).__name__}"
+                         f"{' with keys ' + ', '.join(map(str, list(state)[:5])) if isinstance(state, dict) else ''})")
+    for k, want in (("step", int), ("train_config", dict), ("extra", dict)):
+        if k in state and not isinstance(state[k], want):
+            raise VlnclError(f"{path}: field {k!r} is {type(state[k]).__name__}, expected {want.__name__}")
+    bad = [k for k, v in state["model"].items() if not isinstance(v, torch.Tensor)]
+    if bad:
+        raise VlnclError(f"{path}: weight {bad[0]!r} is not a tensor")
+    model_config(path, state)  # unknown fields or values of the wrong type fail here
     if mcfg is not None:
         # A field the checkpoint predates takes its default (new fields default to the old behaviour).
         defaults = asdict(ModelConfig(vocab_size=mcfg.vocab_size))
@@ -104,6 +115,41 @@ def load_checkpoint(path: Path, mcfg: ModelConfig | None = None) -> dict:
         if diff:
             raise VlnclError(f"{path}: made with another model config ({'; '.join(diff)})")
     return state
+
+
+def model_config(path, state: dict) -> ModelConfig:
+    """The checkpoint's :class:`ModelConfig`: each field known and of its type (a field it predates takes its default)."""
+    from dataclasses import fields
+
+    from ..values import check_setting
+
+    saved = state["model_config"]
+    known = {f.name: f.default for f in fields(ModelConfig)}
+    unknown = sorted(set(saved) - set(known))
+    if unknown:
+        raise VlnclError(f"{path}: model_config has unknown field(s) {', '.join(map(repr, unknown))} "
+                         f"(made by a newer vlncl, or not by vlncl; known: {', '.join(known)})")
+    if "vocab_size" not in saved:
+        raise VlnclError(f"{path}: model_config has no 'vocab_size'")
+    out = {}
+    for k, v in saved.items():
+        default = known[k] if k != "vocab_size" else 1
+        out[k] = check_setting(k, v, default, f"{path}: model_config")
+        if isinstance(v, (int, float)) and not isinstance(v, bool) and k not in ("dropout", "feat_dropout") and not v > 0:
+            raise VlnclError(f"{path}: model_config {k}={v!r}: expected a number above 0")
+    return ModelConfig(**out)
+
+
+def load_navigator(path, state: dict, device: str = "cpu") -> Navigator:
+    """The checkpoint's navigator, its weights loaded; weights that do not fit the config are an error naming the file."""
+    nav = Navigator(model_config(path, state))
+    try:
+        nav.load_state_dict(state["model"])
+    except RuntimeError as e:
+        lines = [x.strip() for x in str(e).splitlines() if x.strip()]
+        raise VlnclError(f"{path}: its weights do not fit the model its model_config describes "
+                         f"({lines[1] if len(lines) > 1 else lines[0] if lines else 'load_state_dict failed'})") from e
+    return nav.to(device)
 
 
 def _where(obs) -> str:
@@ -158,6 +204,46 @@ def _dist_info():
     return world, rank
 
 
+def init_distributed(device: str = "cpu") -> torch.device:
+    """Under torchrun, join the process group (once) and take this rank's device; alone, just the device."""
+    world, _ = _dist_info()
+    dev = torch.device(device)
+    if world > 1 and dev.type == "cuda":
+        dev = torch.device("cuda", int(os.environ.get("LOCAL_RANK", "0")))
+        torch.cuda.set_device(dev)
+    if world > 1 and not torch.distributed.is_initialized():
+        torch.distributed.init_process_group("nccl" if dev.type == "cuda" else "gloo")
+    return dev
+
+
+def rank0_first(build, device: str = "cpu"):
+    """``build()`` on rank 0 while the other ranks wait, then on the others (which find everything built).
+
+    Under torchrun two ranks building one work folder would race on the same feature parts and
+    episode files; here rank 0 builds what is missing, tells the others whether it succeeded, and
+    only then do they resolve the (now existing) inputs. A failure on rank 0 becomes one error on every rank.
+    """
+    world, rank = _dist_info()
+    if world == 1:
+        return build()
+    init_distributed(device)
+    status = [None]
+    if rank == 0:
+        try:
+            out = build()
+            status = ["ok"]
+        except VlnclError as e:
+            status = [str(e)]
+            torch.distributed.broadcast_object_list(status, src=0)
+            raise
+        torch.distributed.broadcast_object_list(status, src=0)
+        return out
+    torch.distributed.broadcast_object_list(status, src=0)
+    if status[0] != "ok":
+        raise VlnclError(f"rank 0 could not build the inputs: {status[0]}")
+    return build()
+
+
 class IterationLoss(torch.nn.Module):
     """One training iteration's loss as a module, so DistributedDataParallel wraps exactly one forward per backward.
 
@@ -186,12 +272,7 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
         device: where the model runs (``cpu``, ``cuda``; under torchrun on GPUs each rank takes ``cuda:LOCAL_RANK``).
     """
     world, rank = _dist_info()
-    dev = torch.device(device)
-    if world > 1 and dev.type == "cuda":
-        dev = torch.device("cuda", int(os.environ.get("LOCAL_RANK", "0")))
-        torch.cuda.set_device(dev)
-    if world > 1 and not torch.distributed.is_initialized():
-        torch.distributed.init_process_group("nccl" if dev.type == "cuda" else "gloo")
+    dev = init_distributed(device)
     set_seed(cfg.seed)
     nav = Navigator(model_cfg).to(dev)
     optim = torch.optim.AdamW(nav.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
@@ -203,7 +284,7 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
     if out.is_file():
         state = load_checkpoint(out, model_cfg)
         check_features(out, state, env.obs)
-        nav.load_state_dict(state["model"])
+        nav.load_state_dict(load_navigator(out, state).state_dict())
         if state["optim"]:
             optim.load_state_dict(state["optim"])
         start = state["step"]

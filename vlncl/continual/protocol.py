@@ -32,7 +32,7 @@ import numpy as np
 import torch
 
 from ..errors import VlnclError
-from ..io import atomic_write_bytes, atomic_write_json, read_json
+from ..io import atomic_write_bytes, atomic_write_json, holds_lock, locked, read_json
 from .base import LATER_FIELDS, Context, ContinualConfig, get_strategy
 
 log = logging.getLogger(__name__)
@@ -70,8 +70,15 @@ class EvalCache:
         return self.data.get(f"{self.sha}|{what}|{_ids_key(episodes)}")
 
     def put(self, what: str, episodes: list[dict], value) -> None:
+        """Add one score; runs sharing the base checkpoint merge theirs under a lock, so none is lost."""
         self.data[f"{self.sha}|{what}|{_ids_key(episodes)}"] = value
-        atomic_write_json(self.path, self.data)
+        with locked(self.path, "run-continual (evaluation cache)", wait=True):
+            try:
+                on_disk = read_json(self.path, "evaluation cache") if self.path.is_file() else {}
+            except VlnclError:
+                on_disk = {}
+            self.data = {**(on_disk if isinstance(on_disk, dict) else {}), **self.data}
+            atomic_write_json(self.path, self.data)
 
 
 class Run:
@@ -79,10 +86,9 @@ class Run:
 
     def __init__(self, method: str, split: str, inp, base_checkpoint: str | Path, cfg: ContinualConfig,
                  seed: int = 0, params: dict | None = None, device: str = "cpu"):
-        from ..agent.model import ModelConfig, Navigator
-        from ..agent.pipeline import build_env
+        from ..agent.pipeline import build_env, input_identity
         from ..agent.rollout import Batcher, LossWeights
-        from ..agent.trainer import check_features, load_checkpoint
+        from ..agent.trainer import check_features, load_checkpoint, load_navigator
         from ..data.r2r import domains, expand_instructions, load_episodes
         from ..data.tokenizer import Tokenizer
         from ..metrics import Geodesic
@@ -94,9 +100,8 @@ class Run:
         self.params = dict(params or {})
         self.base = Path(base_checkpoint)
         state = load_checkpoint(self.base)
-        if "model_config" not in state or "model" not in state:
-            raise VlnclError(f"{self.base}: not a train-base checkpoint (no model_config / model)")
-        self.mcfg = ModelConfig(**state["model_config"])
+        self.model = load_navigator(self.base, state, device)
+        self.mcfg = self.model.cfg
         self.max_actions = int(state.get("train_config", {}).get("max_actions", 15))
         self.env = build_env(inp, "store", self.max_actions)
         check_features(self.base, state, self.env.obs)
@@ -107,12 +112,6 @@ class Run:
         if self.env.obs.dim and self.env.obs.dim != self.mcfg.feat_dim:
             raise VlnclError(f"{self.base}: made for {self.mcfg.feat_dim}-d image features, "
                              f"but {inp.features} holds {self.env.obs.dim}-d ones")
-        self.model = Navigator(self.mcfg)
-        try:
-            self.model.load_state_dict(state["model"])
-        except RuntimeError as e:
-            raise VlnclError(f"{self.base}: its weights do not fit the model it names ({str(e).splitlines()[0]})") from None
-        self.model.to(device)
         path = inp.data / f"R2R_{SPLITS[split]}.json"
         eps = load_episodes(path, self.env.graphs)
         if not eps:
@@ -144,6 +143,8 @@ class Run:
                            self.domains, {t["instr_id"]: t for t in items})
         self.strategy = self.strategy_cls(self.ctx, self.params)
         self.cache = EvalCache(self.base)
+        # The data and features by content, not path: a moved work folder resumes and reuses its runs.
+        self.identity = input_identity(inp, (f"R2R_{SPLITS[split]}.json", "R2R_test_unseen.json"))
 
     def fingerprint(self) -> dict:
         """What makes two runs the same run (a resumed run must match it)."""
@@ -151,7 +152,19 @@ class Run:
                if not (k in LATER_FIELDS and v == getattr(ContinualConfig, k))}
         return {"method": self.method, "split": self.split, "seed": self.seed, "config": cfg,
                 "params": self.strategy.resolved_params(), "base_checkpoint_sha256": self.cache.sha,
-                "data": str(self.inp.data), "features": str(self.inp.features), "domains": [d.scan for d in self.domains]}
+                "data": self.identity["data"], "features": self.identity["features"],
+                "domains": [d.scan for d in self.domains]}
+
+    def same_run(self, saved: dict) -> bool:
+        """Whether a saved fingerprint is this run's (one from before content identities matches by paths)."""
+        fp = self.fingerprint()
+        if saved == fp:
+            return True
+        if isinstance(saved, dict) and isinstance(saved.get("data"), str) and isinstance(saved.get("features"), str):
+            legacy = {**fp, "data": str(self.inp.data), "features": str(self.inp.features)}
+            return {**saved, "data": Path(saved["data"]).resolve(), "features": Path(saved["features"]).resolve()} == {
+                **legacy, "data": Path(legacy["data"]).resolve(), "features": Path(legacy["features"]).resolve()}
+        return False
 
     # ------------------------------------------------------------------ evaluation
     def _evaluate(self, episodes: list[dict]) -> dict:
@@ -202,6 +215,33 @@ def _save_state(path: Path, run: Run, rows, done: int, log_lines: int, timing: d
     atomic_write_bytes(path, buf.getvalue())
 
 
+# What a run state holds (written by _save_state), and the type of each field.
+STATE_FIELDS = {"fingerprint": str, "done": int, "rows": str, "log_lines": int, "timing": str, "test_before": str,
+                "model": dict, "strategy": dict}
+
+
+def _load_state(path: Path) -> dict:
+    """A run's ``state.pt``, checked; anything else is one error naming the file (and the field)."""
+    try:
+        st = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as e:  # unpickling errors come in many types
+        first = (str(e).strip().splitlines() or [""])[0]
+        raise VlnclError(f"{path}: not a readable run state ({type(e).__name__}: {first}); delete it to start over") from e
+    if not isinstance(st, dict):
+        raise VlnclError(f"{path}: not a run-continual state (got {type(st).__name__}); delete it to start over")
+    for k, want in STATE_FIELDS.items():
+        if not isinstance(st.get(k), want) or isinstance(st.get(k), bool):
+            got = "missing" if k not in st else type(st[k]).__name__
+            raise VlnclError(f"{path}: field {k!r} is {got}, expected {want.__name__} (not a run-continual state, or "
+                             "a damaged one); delete it to start over")
+    for k in ("fingerprint", "rows", "timing", "test_before"):
+        try:
+            json.loads(st[k])
+        except json.JSONDecodeError:
+            raise VlnclError(f"{path}: field {k!r} is not valid JSON (a damaged run state); delete it to start over") from None
+    return st
+
+
 def _split_state(sd: dict) -> dict:
     """Tensors stay tensors; everything else goes through JSON (weights_only loading accepts both)."""
     out = {}
@@ -217,33 +257,44 @@ def _join_state(sd: dict) -> dict:
     return {k: json.loads(v["__json__"]) if isinstance(v, dict) and "__json__" in v else v for k, v in sd.items()}
 
 
+def is_run_entry(p: Path) -> bool:
+    """What a run folder holds: results, state, log, plots, report, and the temporary files of atomic writes."""
+    return p.name in ("results.json", "state.pt", "log.jsonl", "plots", "report") or (
+        p.name.startswith(".") and p.name.endswith((".tmp", ".lock")))
+
+
+@holds_lock("out", "run-continual")
 def run_continual(run: Run, out: str | Path, progress: bool = True, stop_after: int | None = None) -> dict | None:
     """Run (or resume, or just return) the protocol into folder ``out``; returns the results dict.
 
     Args:
         stop_after: stop after this many domains of this call (to test resuming); returns None then.
     """
+    from ..io import refuse_foreign
+
     out = Path(out)
+    refuse_foreign(out, "run-continual", is_run_entry)
     out.mkdir(parents=True, exist_ok=True)
     res_path, state_path, log_path = out / "results.json", out / "state.pt", out / "log.jsonl"
     fp = run.fingerprint()
-    if res_path.is_file():
-        old = read_json(res_path, "results file")
-        if old.get("fingerprint") == fp:
+    if res_path.is_file() or res_path.is_dir():
+        old = read_json(res_path, "results file", {"fingerprint": dict})
+        if run.same_run(old["fingerprint"]):
             return old
         raise VlnclError(f"{res_path}: a finished run with other settings ({_fp_diff(old.get('fingerprint', {}), fp)}); "
                          f"choose another --out")
     T = len(run.domains)
     timing = {"train_s": 0.0, "eval_s": 0.0}
     if state_path.is_file():
-        try:
-            st = torch.load(state_path, map_location="cpu", weights_only=True)
-        except Exception as e:  # unpickling errors come in many types
-            raise VlnclError(f"{state_path}: not a readable run state ({type(e).__name__}: {e}); delete it to start over") from None
+        st = _load_state(state_path)
         saved = json.loads(st["fingerprint"])
-        if saved != fp:
+        if not run.same_run(saved):
             raise VlnclError(f"{state_path}: a run with other settings ({_fp_diff(saved, fp)}); choose another --out")
-        run.model.load_state_dict(st["model"])
+        try:
+            run.model.load_state_dict(st["model"])
+        except RuntimeError as e:
+            raise VlnclError(f"{state_path}: its weights do not fit the base model (a damaged run state); "
+                             "delete it to start over") from e
         run.strategy.load_state_dict(_join_state(st["strategy"]))
         rows, done, timing = json.loads(st["rows"]), int(st["done"]), json.loads(st["timing"])
         test_before = json.loads(st["test_before"])
@@ -295,13 +346,7 @@ def run_continual(run: Run, out: str | Path, progress: bool = True, stop_after: 
     test_after = run.evaluate_test(base=False)
     timing["eval_s"] += time.perf_counter() - t
     results = build_results(run, rows, test_before, test_after, timing)
-    atomic_write_json(res_path, results)
-    try:
-        from ..report import plot_run
-
-        plot_run(results, out / "plots")
-    except ImportError:
-        pass
+    atomic_write_json(res_path, results)  # the command draws the plots from it (vlncl.report.ensure_run_plots)
     return results
 
 

@@ -13,7 +13,6 @@ reverse count as duplicates; only one is kept.
 
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -22,9 +21,9 @@ import networkx as nx
 import numpy as np
 
 from ..errors import VlnclError
-from ..io import atomic_write_json, staging_dir
+from ..io import Map, atomic_write_json, holds_lock, read_json, staging_dir
 from ..scenes.connectivity import load_graph
-from ..scenes.folder import read_scene_ids
+from ..scenes.folder import read_scene, read_scene_ids
 from .describe import SceneIndex, describe_path
 from .instructions import generate
 from .tokenizer import Tokenizer
@@ -94,6 +93,7 @@ def make_episode(scan: str, path: list[str], graph: nx.Graph, idx: SceneIndex, r
     }
 
 
+@holds_lock("out", "make-episodes")
 def make_episodes(scenes_dir: str | Path, out: str | Path, cfg: EpisodeConfig | None = None, progress: bool = True) -> Path:
     """Write ``out/R2R_{split}.json``, ``out/vocab.txt`` and ``out/episodes.json`` (the config) for a scene set."""
     from ..io import refuse_foreign
@@ -105,7 +105,7 @@ def make_episodes(scenes_dir: str | Path, out: str | Path, cfg: EpisodeConfig | 
     manifest = scenes_dir / "scene_set.json"
     if not manifest.is_file():
         raise VlnclError(f"{manifest}: not found; make-episodes needs a scene set built by 'vlncl build-scenes --set'")
-    info = json.loads(manifest.read_text())
+    info = read_json(manifest, "scene-set manifest", {"version": str, "splits": Map([str])})
     ids = read_scene_ids(scenes_dir)
     split_of = {sid: sp for sp, lst in info["splits"].items() for sid in lst}
     data: dict[str, list[dict]] = {s: [] for s in SPLITS}
@@ -113,7 +113,7 @@ def make_episodes(scenes_dir: str | Path, out: str | Path, cfg: EpisodeConfig | 
     from tqdm import tqdm
 
     for scan in tqdm(ids, desc="make-episodes", unit="scene", disable=not progress):
-        scene = json.loads((scenes_dir / scan / "scene.json").read_text())
+        scene = read_scene(scenes_dir / scan)
         graph = load_graph(scenes_dir / scan / "connectivity.json")
         idx = SceneIndex.from_scene(scene)
         rooms = {v["id"] for v in scene["viewpoints"] if "door" not in v}

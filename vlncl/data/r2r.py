@@ -16,10 +16,13 @@ import networkx as nx
 import numpy as np
 
 from ..errors import VlnclError
-from ..io import read_json
+from ..io import NUMBER, check_shape, read_json
 from ..scenes.connectivity import connectivity_files, load_graph
 
 REQUIRED = ("path_id", "scan", "path", "heading", "instructions")
+# The fields every reader uses, and their types (genuine R2R files have these too; others are kept as they are).
+EPISODE_SHAPE = {"path_id": (int, str), "scan": str, "path": [str], "heading": NUMBER, "instructions": [str],
+                 "distance?": NUMBER}
 
 
 class Graphs:
@@ -53,6 +56,7 @@ def load_episodes(path: str | Path, graphs: Graphs) -> list[dict]:
         for f in REQUIRED:
             if f not in ep:
                 raise VlnclError(f"{where}: missing field '{f}'")
+        check_shape(ep, EPISODE_SHAPE, where)
         if not isinstance(ep["scan"], str) or ep["scan"] not in graphs:
             raise VlnclError(f"{where}: scan {ep['scan']!r} is not among the scenes in {graphs.root}")
         instr = ep["instructions"]

@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 import io
-import json
 from pathlib import Path
 
 import numpy as np
 
 from ..errors import VlnclError
-from ..io import atomic_write_bytes
+from ..io import NUMBER, atomic_write_bytes, read_json
 from .episodes import SPLITS
+from .r2r import EPISODE_SHAPE
 from .tokenizer import Tokenizer, split_words
 
 
@@ -22,7 +22,7 @@ def dataset_stats(data_dir: str | Path) -> dict:
         p = data_dir / f"R2R_{sp}.json"
         if not p.is_file():
             raise VlnclError(f"{p}: missing (is {data_dir} made by 'vlncl make-episodes'?)")
-        eps = json.loads(p.read_text())
+        eps = read_json(p, "episode file", [{**EPISODE_SHAPE, "distance": NUMBER}])
         words = [split_words(t) for e in eps for t in e["instructions"]]
         n_words = [len(t.split()) for e in eps for t in e["instructions"]]
         unk = sum(w not in tok.index for ws in words for w in ws)

@@ -61,4 +61,12 @@ class Tokenizer:
         path = Path(path)
         if not path.is_file():
             raise VlnclError(f"{path}: vocabulary not found (made by 'vlncl make-episodes')")
-        return cls(path.read_text().splitlines(), max_length)
+        try:
+            words = path.read_text(encoding="utf-8").splitlines()
+        except UnicodeDecodeError as e:
+            raise VlnclError(f"{path}: not UTF-8 text ({e.reason} at byte {e.start}); expected a vocabulary, "
+                             "one word a line") from None
+        try:
+            return cls(words, max_length)
+        except VlnclError as e:
+            raise VlnclError(f"{path}: {e}") from None

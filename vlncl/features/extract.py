@@ -10,7 +10,6 @@ is missing; ``--shard I/N`` takes every N-th viewpoint starting at I.
 
 from __future__ import annotations
 
-import json
 import multiprocessing as mp
 import time
 from dataclasses import dataclass
@@ -19,8 +18,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import VlnclError
-from ..io import check_id, read_json
-from ..scenes.folder import read_scene_ids
+from ..io import holds_lock
+from ..scenes.folder import read_scene, read_scene_ids
 from ..sim.workers import render_worker
 from .store import StoreWriter, key
 
@@ -42,18 +41,9 @@ def list_jobs(scenes_dir: Path) -> tuple[list[Job], str]:
         p = scenes_dir / sid / "scene.json"
         if not p.is_file():
             raise VlnclError(f"{p}: missing (scene {sid} is listed in scenes.txt)")
-        s = read_json(p, "scene file")
-        if not isinstance(s, dict) or not isinstance(s.get("viewpoints"), list):
-            raise VlnclError(f"{p}: expected an object with a 'viewpoints' list")
+        s = read_scene(scenes_dir / sid)
         versions.add(str(s.get("scene_set", "custom")))
-        for k, v in enumerate(s["viewpoints"]):
-            where = f"{p}: viewpoints[{k}]"
-            if not isinstance(v, dict) or "id" not in v or "position" not in v:
-                raise VlnclError(f"{where}: expected an object with 'id' and 'position'")
-            pos = v["position"]
-            if not (isinstance(pos, list) and len(pos) == 3 and all(isinstance(c, (int, float)) and np.isfinite(c) for c in pos)):
-                raise VlnclError(f"{where}: field 'position' must be 3 finite numbers")
-            jobs.append(Job(sid, check_id(v["id"], "viewpoint id (field 'id')", where), tuple(pos)))
+        jobs += [Job(sid, v["id"], tuple(v["position"])) for v in s["viewpoints"]]
     return jobs, ",".join(sorted(versions))
 
 
@@ -69,6 +59,7 @@ def parse_shard(text: str | None) -> tuple[int, int]:
     return i, n
 
 
+@holds_lock("out", "render-features")
 def render_features(
     scenes_dir: str | Path,
     out: str | Path,
@@ -149,60 +140,66 @@ def render_features(
         if len(batch_keys) >= per_call:
             flush_encode()
 
-    if workers <= 0:
-        from ..sim.render import PanoramaRenderer
+    try:
+        if workers <= 0:
+            from ..sim.render import PanoramaRenderer
 
-        current, r = None, None
-        try:
-            for j in todo:
-                if j.scan != current:
-                    if r is not None:
-                        r.close()
-                    r = PanoramaRenderer(scenes_dir / j.scan / "scene.xml", resolution, vfov)
-                    current = j.scan
-                take(j.scan, j.viewpoint, r.render_panorama(j.position)[0])
-        finally:
-            if r is not None:
-                r.close()
-    elif todo:
-        ctx = mp.get_context("spawn")
-        tasks, results = ctx.Queue(), ctx.Queue(maxsize=4 * workers + 4)
-        chunks = [[(j.scan, j.viewpoint, j.position) for j in todo[i : i + CHUNK]] for i in range(0, len(todo), CHUNK)]
-        for c in chunks:
-            tasks.put(c)
-        n_workers = min(workers, len(chunks))
-        for _ in range(n_workers):
-            tasks.put(None)
-        procs = [ctx.Process(target=render_worker, args=(str(scenes_dir), resolution, vfov, tasks, results), daemon=True)
-                 for _ in range(n_workers)]
-        for p in procs:
-            p.start()
-        finished = 0
-        try:
-            import queue
-
-            while finished < n_workers:
-                try:
-                    scan, vp, rgb = results.get(timeout=2.0)
-                except queue.Empty:
-                    # A worker that died without reporting (killed, crashed at start-up) must not hang us.
-                    dead = [p for p in procs if p.exitcode not in (None, 0)]
-                    if dead:
-                        raise RuntimeError(f"render worker exited with code {dead[0].exitcode}") from None
-                    continue
-                if scan == "__done__":
-                    finished += 1
-                elif scan == "__error__":
-                    raise RuntimeError(f"render worker failed: {vp}")
-                else:
-                    take(scan, vp, rgb)
-        finally:
+            current, r = None, None
+            try:
+                for j in todo:
+                    if j.scan != current:
+                        if r is not None:
+                            r.close()
+                        r = PanoramaRenderer(scenes_dir / j.scan / "scene.xml", resolution, vfov)
+                        current = j.scan
+                    take(j.scan, j.viewpoint, r.render_panorama(j.position)[0])
+            finally:
+                if r is not None:
+                    r.close()
+        elif todo:
+            ctx = mp.get_context("spawn")
+            tasks, results = ctx.Queue(), ctx.Queue(maxsize=4 * workers + 4)
+            chunks = [[(j.scan, j.viewpoint, j.position) for j in todo[i : i + CHUNK]] for i in range(0, len(todo), CHUNK)]
+            for c in chunks:
+                tasks.put(c)
+            n_workers = min(workers, len(chunks))
+            for _ in range(n_workers):
+                tasks.put(None)
+            procs = [ctx.Process(target=render_worker, args=(str(scenes_dir), resolution, vfov, tasks, results), daemon=True)
+                     for _ in range(n_workers)]
             for p in procs:
-                p.join(timeout=10)
-                if p.is_alive():
-                    p.terminate()
-    flush_encode()
-    writer.write_part(dict(pending))
+                p.start()
+            finished = 0
+            try:
+                import queue
+
+                while finished < n_workers:
+                    try:
+                        scan, vp, rgb = results.get(timeout=2.0)
+                    except queue.Empty:
+                        # A worker that died without reporting (killed, crashed at start-up) must not hang us.
+                        dead = [p for p in procs if p.exitcode not in (None, 0)]
+                        if dead:
+                            raise RuntimeError(f"render worker exited with code {dead[0].exitcode}") from None
+                        continue
+                    if scan == "__done__":
+                        finished += 1
+                    elif scan == "__error__":
+                        if rgb:  # an expected error (a scene that does not compile...): the worker's own message
+                            raise VlnclError(vp)
+                        raise RuntimeError(f"render worker failed: {vp}")
+                    else:
+                        take(scan, vp, rgb)
+            finally:
+                for p in procs:
+                    p.join(timeout=10)
+                    if p.is_alive():
+                        p.terminate()
+        flush_encode()
+        writer.write_part(dict(pending))
+    except VlnclError:
+        writer.abandon()  # an expected error before any part was written leaves nothing behind
+        raise
     bar.close()
     seconds = time.perf_counter() - t0
     complete = not writer.missing()

@@ -117,7 +117,9 @@ class LiveObservations:
             p = self.scenes_dir / scan / "scene.json"
             if not p.is_file():
                 raise VlnclError(f"{p}: not found (unknown scan {scan!r} for live observations)")
-            self._positions[scan] = {v["id"]: v["position"] for v in self._json.loads(p.read_text())["viewpoints"]}
+            from ..scenes.folder import read_scene
+
+            self._positions[scan] = {v["id"]: v["position"] for v in read_scene(p.parent)["viewpoints"]}
         try:
             return self._positions[scan][viewpoint]
         except KeyError:

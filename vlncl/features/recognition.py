@@ -16,7 +16,6 @@ is one of those classes in the top k. Pieces with no ImageNet class (nightstand,
 
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -109,7 +108,9 @@ def aimed_views(scene_dir: str | Path, resolution: int = 224, vfov: float = 60.0
     from ..sim.render import PanoramaRenderer
 
     scene_dir = Path(scene_dir)
-    s = json.loads((scene_dir / "scene.json").read_text())
+    from ..scenes.folder import read_scene
+
+    s = read_scene(scene_dir)
     vps = [(v["id"], np.asarray(v["position"], float)) for v in s["viewpoints"]]
     out = []
     with PanoramaRenderer(scene_dir / "scene.xml", resolution, vfov) as r:

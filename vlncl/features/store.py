@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import VlnclError
-from ..io import atomic_write_text
+from ..io import atomic_write_text, holds_lock, read_json
 
 # Attributes that must match for two sets of features to be mixed or reused.
 SETTINGS_KEYS = ("encoder", "encoder_dim", "encoder_weights", "encoder_version", "resolution", "vfov", "renderer",
@@ -78,10 +78,41 @@ def current_versions(settings: dict) -> dict:
     return want
 
 
-def read_settings(path: str | Path) -> dict:
+def _open(path: Path, what: str = "feature store"):
+    """Open an HDF5 file for reading; a missing, truncated or non-HDF5 file is one VlnclError naming it."""
     h5py = _h5py()
-    with h5py.File(path, "r") as f:
-        return {k: (v.decode() if isinstance(v, bytes) else v.item() if hasattr(v, "item") else v) for k, v in f.attrs.items()}
+    path = Path(path)
+    if path.is_dir():
+        raise VlnclError(f"{path}: is a folder; expected a {what} (.h5)")
+    if not path.is_file():
+        raise VlnclError(f"{path}: {what} not found (make it with 'vlncl render-features')")
+    try:
+        return h5py.File(path, "r")
+    except OSError as e:
+        raise VlnclError(f"{path}: not a readable HDF5 {what} (truncated, still being written, or another kind of "
+                         f"file: {str(e).splitlines()[0] if str(e) else type(e).__name__})") from e
+
+
+def _attrs(f) -> dict:
+    return {k: (v.decode() if isinstance(v, bytes) else v.item() if hasattr(v, "item") else v) for k, v in f.attrs.items()}
+
+
+def read_settings(path: str | Path) -> dict:
+    """The attributes of a store (what made its features); an unreadable file is a VlnclError naming it."""
+    with _open(Path(path)) as f:
+        return _attrs(f)
+
+
+def check_dataset(path, k: str, d, dim: int | None = None) -> None:
+    """A dataset of a store must be (36, D) floats (D = ``dim`` when the store records it)."""
+    import h5py
+
+    if not isinstance(d, h5py.Dataset):
+        raise VlnclError(f"{path}: {k!r} is a group, not a (36, D) dataset; expected the HAMT/DUET layout "
+                         "(one dataset {scan}_{viewpoint} per viewpoint)")
+    if len(d.shape) != 2 or d.shape[0] != 36 or (dim and d.shape[1] != dim) or d.dtype.kind != "f":
+        want = f"(36, {dim})" if dim else "(36, D)"
+        raise VlnclError(f"{path}: dataset {k!r} has shape {d.shape} and dtype {d.dtype}; expected {want} floats")
 
 
 class FeatureStore:
@@ -93,22 +124,27 @@ class FeatureStore:
     """
 
     def __init__(self, path: str | Path, expect: dict | None = None):
-        h5py = _h5py()
         self.path = Path(path)
-        if not self.path.is_file():
-            raise VlnclError(f"{self.path}: feature store not found (make it with 'vlncl render-features')")
-        try:
-            self._f = h5py.File(self.path, "r")
-        except OSError as e:
-            raise VlnclError(f"{self.path}: not a readable HDF5 feature store ({e})") from None
-        self.settings = read_settings(self.path)
+        self._f = _open(self.path)
+        self.settings = _attrs(self._f)
+        if self.settings.get("renderer", "").startswith("mujoco-") and not self.settings.get("complete"):
+            self._f.close()
+            raise VlnclError(f"{self.path}: an unfinished feature store (attribute 'complete' is not set); "
+                             "run the same 'vlncl render-features' again to finish it")
+        self.dim = int(self.settings.get("encoder_dim", 0)) or None
+        first = next(iter(self._f.keys()), None)
+        if first is None:
+            self._f.close()
+            raise VlnclError(f"{self.path}: holds no datasets; expected one (36, D) dataset per viewpoint")
+        check_dataset(self.path, first, self._f[first], self.dim)
+        self.dim = self.dim or int(self._f[first].shape[1])
         if expect is not None:
             expect = {**current_versions(self.settings), **expect}
             diff = _diff(self.settings, expect)
             if diff:
+                self._f.close()
                 raise VlnclError(f"{self.path}: made with other settings; refusing to use it ({'; '.join(diff)}). "
                                  "Render the features again with 'vlncl render-features'")
-        self.dim = int(self.settings.get("encoder_dim", 0)) or None
 
     def __contains__(self, k: str) -> bool:
         return k in self._f
@@ -121,7 +157,12 @@ class FeatureStore:
         k = key(scan, viewpoint)
         if k not in self._f:
             raise VlnclError(f"{self.path}: no features for viewpoint {viewpoint} of scan {scan}")
-        return self._f[k][()].astype(np.float32)
+        d = self._f[k]
+        check_dataset(self.path, k, d, self.dim)
+        try:
+            return d[()].astype(np.float32)
+        except OSError as e:  # a store cut short after its index was written
+            raise VlnclError(f"{self.path}: dataset {k!r} cannot be read (the file is damaged or truncated)") from e
 
     def close(self) -> None:
         self._f.close()
@@ -154,7 +195,7 @@ class StoreWriter:
         if self.path.is_file():
             try:
                 old = read_settings(self.path)
-            except OSError:
+            except VlnclError:
                 raise VlnclError(f"{self.path}: exists and is not an HDF5 feature store; refusing to replace it "
                                  "(choose another --out)") from None
             if "encoder" not in old or "complete" not in old:
@@ -170,7 +211,7 @@ class StoreWriter:
         meta = self.parts / "settings.json"
         if self.parts.is_dir():
             if meta.is_file():
-                old = json.loads(meta.read_text())
+                old = read_json(meta, "settings file of an unfinished run", dict)
                 diff = _diff(old, self.settings)
                 if diff:
                     raise VlnclError(f"{self.parts}: an unfinished run with other settings ({'; '.join(diff)}); "
@@ -184,8 +225,14 @@ class StoreWriter:
                     p.unlink()  # cannot happen for renamed parts; a stray file is not trusted
             for t in self.parts.glob(".*.tmp"):
                 t.unlink()
+        self.created_parts = not self.parts.exists()
         self.parts.mkdir(exist_ok=True)
         atomic_write_text(meta, json.dumps(self.settings, sort_keys=True, default=str))
+
+    def abandon(self) -> None:
+        """After an expected error: remove the parts folder if this run made it and wrote no part into it."""
+        if self.created_parts and self.parts.is_dir() and not any(self.parts.glob("part-*.h5")):
+            shutil.rmtree(self.parts, ignore_errors=True)
 
     def missing(self) -> list[str]:
         return [k for k in self.expected if k not in self.done]
@@ -230,22 +277,52 @@ class StoreWriter:
         return self.path
 
 
+@holds_lock("out", "merge-features")
 def merge_stores(out: str | Path, inputs: list[str | Path]) -> Path:
-    """Merge shard stores with identical settings into one store."""
+    """Merge shard stores with identical settings into one store.
+
+    Every input is checked before anything is written: it exists and is a complete store that
+    render-features made; all have the same settings; every dataset is (36, encoder_dim) of the
+    store's dtype; and the shards cover the set (``0/N`` ... ``N-1/N``, each once).
+    """
     if not inputs:
         raise VlnclError("merge-features: give at least one input store")
+    inputs = [Path(p) for p in inputs]
+    if len(set(map(str, inputs))) != len(inputs):
+        raise VlnclError("merge-features: an input store is named twice")
     settings = read_settings(inputs[0])
     keys: list[str] = []
+    shards: dict[str, Path] = {}
     for p in inputs:
         s = read_settings(p)
+        if "encoder" not in s or not s.get("complete"):
+            raise VlnclError(f"{p}: not a complete store made by render-features (attributes 'encoder' and 'complete' "
+                             "missing); finish it with the same render-features command first")
         diff = _diff(s, {k: settings.get(k) for k in SETTINGS_KEYS})
         if diff:
             raise VlnclError(f"{p}: settings differ from {inputs[0]} ({'; '.join(diff)})")
-        with _h5py().File(p, "r") as f:
+        if "shard" in s:
+            if s["shard"] in shards:
+                raise VlnclError(f"{p}: shard {s['shard']} is also {shards[s['shard']]}")
+            shards[s["shard"]] = p
+        with _open(p) as f:
+            for k in f.keys():
+                check_dataset(p, k, f[k], int(s["encoder_dim"]))
+                if str(f[k].dtype) != str(s["dtype"]):
+                    raise VlnclError(f"{p}: dataset {k!r} is {f[k].dtype}, but the store says {s['dtype']}")
             keys += list(f.keys())
+    if shards:
+        ns = {int(str(t).split("/")[1]) for t in shards}
+        if len(ns) != 1:
+            raise VlnclError(f"merge-features: the inputs come from different splits ({', '.join(sorted(shards))})")
+        n = ns.pop()
+        missing = [f"{i}/{n}" for i in range(n) if f"{i}/{n}" not in shards]
+        if missing:
+            raise VlnclError(f"merge-features: incomplete coverage: shard(s) {', '.join(missing)} of {n} not given "
+                             f"(render them with 'vlncl render-features --shard I/{n}')")
     settings.pop("shard", None)
     w = StoreWriter(Path(out), {k: v for k, v in settings.items() if k not in ("complete", "n_viewpoints")}, sorted(set(keys)))
     for p in inputs:
-        with _h5py().File(p, "r") as f:
+        with _open(p) as f:
             w.write_part({k: f[k][()] for k in f.keys() if k not in w.done})
     return w.finish()

@@ -13,7 +13,7 @@ import importlib
 
 _EXPORTS = {
     "load_connectivity": "connectivity", "load_graph": "connectivity", "connectivity_files": "connectivity",
-    "read_scene_ids": "folder", "scene_dir": "folder",
+    "read_scene_ids": "folder", "read_scene": "folder", "scene_dir": "folder",
     "build_from_mesh": "from_mesh",
     "build_set": "sets", "get_set": "sets", "registered_sets": "sets",
     "draw_map": "show",

@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import VlnclError
-from ..io import check_id
+from ..io import NUMBER, Opt, Vec, check_id, read_json
 
 
 def check_scene_id(scene_id: str) -> str:
@@ -52,3 +52,33 @@ def scene_dir(scenes_dir: str | Path, scene_id: str) -> Path:
     if not (d / "scene.json").is_file():
         raise VlnclError(f"{d}: listed in scenes.txt but its scene.json is missing; rebuild the set")
     return d
+
+
+# What every reader of scene.json relies on (procedural sets and --from-mesh scenes alike); other fields are free.
+SCENE_SHAPE = {
+    "scene_id?": str, "scene_set?": str, "camera_height?": NUMBER, "floor_z?": NUMBER,
+    "viewpoints": [{"id": str, "position": Vec(3), "room?": Opt(str), "door?": Opt(str)}],
+    "rooms?": [{"id": str, "type": str, "polygon": [Vec(2)]}],
+    "doors?": [{"id": str, "center": Vec(2), "rooms?": [str], "width?": NUMBER}],
+    "objects?": [{"id": str, "category": str, "position": Vec(3), "room?": Opt(str), "walkable?": bool,
+                  "bbox?": {"min": Vec(3), "max": Vec(3)}}],
+}
+
+
+def read_scene(scene_dir: str | Path) -> dict:
+    """A scene's ``scene.json``, checked: its shape (:data:`SCENE_SHAPE`) and every viewpoint id (:func:`check_id`).
+
+    Every reader of scene.json goes through here, so a damaged or crafted file fails with one error
+    naming the file and the field, never a KeyError deep inside a command.
+    """
+    p = Path(scene_dir) / "scene.json"
+    s = read_json(p, "scene file", SCENE_SHAPE)
+    seen = set()
+    for k, v in enumerate(s["viewpoints"]):
+        vid = check_id(v["id"], "viewpoint id (field 'id')", f"{p}: viewpoints[{k}]")
+        if vid in seen:
+            raise VlnclError(f"{p}: viewpoints[{k}]: viewpoint id {vid!r} appears twice")
+        seen.add(vid)
+    if not s["viewpoints"]:
+        raise VlnclError(f"{p}: field 'viewpoints': the scene has no viewpoints")
+    return s

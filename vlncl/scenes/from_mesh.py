@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import VlnclError
-from ..io import atomic_write_json, atomic_write_text, staging_dir
+from ..io import atomic_write_json, atomic_write_text, holds_lock, staging_dir
 from .builder import check_scene_id, viewpoint_id
 from .connectivity import make_entries
 from .graph import CAMERA_HEIGHT, RayCaster, bridge_components, connect, greedy_viewpoints, largest_component
@@ -87,6 +87,7 @@ def _floor_regions(mesh, mask):
     return [region] if region.geom_type == "Polygon" else list(region.geoms)
 
 
+@holds_lock("out", "build-scenes --from-mesh")
 def build_from_mesh(mesh_file: str | Path, scene_id: str, out: str | Path, up: str = "z", scale: float = 1.0, seed: int = 0) -> Path:
     """Turn a user mesh into a scene folder ``out/scene_id``; returns that folder."""
     check_scene_id(scene_id)

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import VlnclError
-from ..io import atomic_write_json, atomic_write_text, dumps_json, refuse_foreign, staging_dir
+from ..io import atomic_write_json, atomic_write_text, dumps_json, holds_lock, read_json, refuse_foreign, staging_dir
 from .builder import HouseParams, build_house
 
 SPLITS = ("seen", "val_unseen", "test_unseen")
@@ -124,18 +124,17 @@ def _build_one(args) -> str:
 
 def _scene_done(scene_dir: Path, meta: dict) -> bool:
     """A scene folder is complete (and from this set and seed) if its scene.json says so."""
-    import json
-
     p = scene_dir / "scene.json"
     if not (p.is_file() and (scene_dir / "scene.xml").is_file() and (scene_dir / "connectivity.json").is_file()):
         return False
     try:
-        s = json.loads(p.read_text())
-    except json.JSONDecodeError:
-        return False
-    return all(s.get(k) == v for k, v in meta.items())
+        s = read_json(p, "scene file")
+    except VlnclError:
+        return False  # a damaged scene of this set is rebuilt
+    return isinstance(s, dict) and all(s.get(k) == v for k, v in meta.items())
 
 
+@holds_lock("out", "build-scenes")
 def build_set(name: str, out: str | Path, seed: int | None = None, workers: int = 1, progress: bool = True) -> Path:
     """Build scene set ``name`` into ``out``; scenes already built with the same set, seed and split are kept.
 
@@ -164,12 +163,7 @@ def build_set(name: str, out: str | Path, seed: int | None = None, workers: int 
     splits = s.splits(seed)
     info = {"name": s.name, "version": s.version, "seed": seed, "splits": splits, "scenes": s.scene_ids()}
     if manifest.is_file():
-        import json
-
-        try:
-            old = json.loads(manifest.read_text())
-        except json.JSONDecodeError:
-            old = {}
+        old = read_json(manifest, "scene-set manifest", {"version": str, "seed": int})
         if (old.get("version"), old.get("seed")) != (s.version, seed):
             raise VlnclError(
                 f"{manifest}: this folder holds scene set {old.get('version')!r} seed {old.get('seed')!r}, "

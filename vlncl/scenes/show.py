@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import VlnclError
-from ..io import atomic_write_bytes, read_json
+from ..io import atomic_write_bytes
 from .connectivity import load_graph
 
 ROOM_COLORS = {
@@ -31,7 +31,9 @@ FURNITURE_COLOR = "#7a6a58"
 
 
 def load_scene_json(scene_dir: Path) -> dict:
-    return read_json(scene_dir / "scene.json", "scene.json")
+    from .folder import read_scene
+
+    return read_scene(scene_dir)
 
 
 def draw_map(scene_dir: str | Path, out: str | Path, dpi: int = 120, trajectory=None) -> Path:

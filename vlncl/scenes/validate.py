@@ -7,7 +7,6 @@ a failure says which viewpoint or edge is wrong.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import networkx as nx
@@ -15,6 +14,7 @@ import numpy as np
 
 from ..errors import VlnclError
 from .connectivity import graph_from_entries, load_connectivity
+from .folder import read_scene
 from .graph import MAX_EDGE, RayCaster
 from .mjcf import compile_with_warnings
 
@@ -33,7 +33,7 @@ def check_schema(scene_dir: Path) -> list[str]:
     except VlnclError as e:
         return [str(e)]
     problems = []
-    scene = json.loads((scene_dir / "scene.json").read_text())
+    scene = read_scene(scene_dir)
     ids = [e["image_id"] for e in entries]
     if ids != [v["id"] for v in scene["viewpoints"]]:
         problems.append("connectivity.json and scene.json list different viewpoints")
@@ -68,7 +68,7 @@ def check_graph(scene_dir: Path) -> list[str]:
 
 def check_geometry(scene_dir: Path, model) -> list[str]:
     """Every viewpoint stands on a floor outside furniture; every edge has a free line of sight."""
-    scene = json.loads((scene_dir / "scene.json").read_text())
+    scene = read_scene(scene_dir)
     entries = load_connectivity(scene_dir / "connectivity.json")
     floor_z = float(scene.get("floor_z", 0.0))
     caster = RayCaster(model, floor_z)

@@ -104,6 +104,11 @@ def visual_options():
     return opt
 
 
+def _first_line(e: BaseException) -> str:
+    lines = [x.strip() for x in str(e).splitlines() if x.strip()]
+    return "; ".join(lines[:2]) if lines else type(e).__name__
+
+
 class PanoramaRenderer:
     """Renders the 36 discretized views (RGB uint8 and depth float32 metres) of points in one scene.
 
@@ -122,7 +127,10 @@ class PanoramaRenderer:
         scene_xml = Path(scene_xml)
         if not scene_xml.is_file():
             raise VlnclError(f"{scene_xml}: scene.xml not found")
-        self.model = mujoco.MjModel.from_xml_path(str(scene_xml))
+        try:
+            self.model = mujoco.MjModel.from_xml_path(str(scene_xml))
+        except ValueError as e:  # MuJoCo's parser and compiler errors
+            raise VlnclError(f"{scene_xml}: MuJoCo cannot compile this scene ({_first_line(e)})") from e
         gl = self.model.vis.global_
         if resolution > min(gl.offwidth, gl.offheight):
             raise VlnclError(f"resolution {resolution} exceeds the scene's offscreen buffer ({gl.offwidth} px)")

@@ -66,8 +66,12 @@ def render_worker(scenes_dir: str, resolution: int, vfov: float, tasks, results)
         tasks.cancel_join_thread()
         return
     except BaseException as e:  # report, so the parent does not wait forever
-        _put(results, ("__error__", repr(e), None), parent)
-        raise
+        from ..errors import VlnclError
+
+        expected = isinstance(e, VlnclError)
+        _put(results, ("__error__", str(e) if expected else repr(e), expected), parent)
+        if not expected:
+            raise
     finally:
         if renderer is not None:
             renderer.close()
