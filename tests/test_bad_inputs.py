@@ -107,6 +107,28 @@ def shard(c: Ctx, name: str, i: int, n: int, dim_cut: int | None = None) -> Path
     return out
 
 
+def store_with(c: Ctx, change) -> Path:
+    """A copy of the tiny store, changed by ``change(h5py.File)``."""
+    import h5py
+
+    p = c.copy(c.store, "f.h5")
+    with h5py.File(p, "a") as f:
+        change(f)
+    return p
+
+
+def _all_nan(f):
+    import numpy as np
+
+    for k in f.keys():
+        f[k][...] = np.nan
+
+
+def _nan_weight(st):
+    k = next(k for k, v in st["model"].items() if v.is_floating_point())
+    st["model"][k] = st["model"][k] * float("nan")
+
+
 def torch_save(p: Path, obj) -> Path:
     import torch
 
@@ -207,7 +229,7 @@ CASES = [
      lambda c: (["build-scenes", "--set", "tiny", "--out", str(c.set()), "-q"],
                 edit(c.set() / "scene_set.json", lambda s: [s]) and "scene_set.json")),
     ("render-features/scene.xml does not compile",
-     lambda c: (["render-features", "--scenes", str(c.set()), "--out", "f.h5", "--resolution", "16", "--workers", "0", "-q", *WD],
+     lambda c: (["render-features", "--scenes", str(c.set()), "--out", "f.h5", "--resolution", "32", "--workers", "0", "-q", *WD],
                 (c.set() / "tiny00" / "scene.xml").write_text("<mujoco><worldbody><geom type='nosuch'/></worldbody></mujoco>")
                 and "scene.xml")),
     ("render-features/scenes.txt not UTF-8",
@@ -229,6 +251,62 @@ CASES = [
     ("show-scene/trajectory of the wrong shape",
      lambda c: (["show-scene", "--scenes", str(c.tiny_dir), "--scene", "tiny00", "--out", "m.png", "--instr-id", "0_0",
                  "--trajectory", str(write(c.tmp / "t.json", '[{"instr_id": "0_0", "trajectory": "north"}]'))], "trajectory")),
+    ("make-episodes/scene without rooms",
+     lambda c: (["make-episodes", "--scenes", str(c.set()), "--out", "eps", "-q"],
+                edit(c.set() / "tiny00" / "scene.json", lambda s: _set_field(s, ["rooms"], [])) and "is not among the scene's rooms")),
+    ("make-episodes/door between unknown rooms",
+     lambda c: (["make-episodes", "--scenes", str(c.set()), "--out", "eps", "-q"],
+                edit(c.set() / "tiny00" / "scene.json", lambda s: _set_field(s, ["doors", 0, "rooms"], ["zz", "yy"]))
+                and "doors[0].rooms[0]")),
+    ("make-episodes/two rooms with one id",
+     lambda c: (["make-episodes", "--scenes", str(c.set()), "--out", "eps", "-q"],
+                edit(c.set() / "tiny00" / "scene.json", lambda s: _set_field(s, ["rooms", 1, "id"], s["rooms"][0]["id"]))
+                and "appears twice")),
+    ("make-episodes/camera height negative",
+     lambda c: (["make-episodes", "--scenes", str(c.set()), "--out", "eps", "-q"],
+                edit(c.set() / "tiny00" / "scene.json", lambda s: _set_field(s, ["camera_height"], -5)) and "camera_height")),
+    ("make-episodes/position far away",
+     lambda c: (["make-episodes", "--scenes", str(c.set()), "--out", "eps", "-q"],
+                edit(c.set() / "tiny00" / "scene.json", lambda s: _set_field(s, ["viewpoints", 2, "position"], [1e300, 0, 1.5]))
+                and "viewpoints[2]")),
+    ("make-episodes/bbox inside out",
+     lambda c: (["make-episodes", "--scenes", str(c.set()), "--out", "eps", "-q"],
+                edit(c.set() / "tiny00" / "scene.json",
+                     lambda s: _set_field(s, ["objects", 0, "bbox"], {"min": [1, 1, 1], "max": [0, 0, 0]})) and "objects[0].bbox")),
+    ("make-episodes/connectivity and scene.json disagree",
+     lambda c: (["make-episodes", "--scenes", str(c.set()), "--out", "eps", "-q"],
+                edit(c.set() / "tiny00" / "connectivity.json", lambda e: _set_field(e, [0, "image_id"], "abc"))
+                and "is not in")),
+    ("make-episodes/connectivity pose NaN",
+     lambda c: (["make-episodes", "--scenes", str(c.set()), "--out", "eps", "-q"],
+                write(c.set() / "tiny00" / "connectivity.json",
+                      (c.set() / "tiny00" / "connectivity.json").read_text().replace("0.8,", "NaN,", 1)) and "'pose'")),
+    ("make-episodes/connectivity viewpoint twice",
+     lambda c: (["make-episodes", "--scenes", str(c.set()), "--out", "eps", "-q"],
+                edit(c.set() / "tiny00" / "connectivity.json", lambda e: _set_field(e, [1, "image_id"], e[0]["image_id"]))
+                and "appears twice")),
+    ("make-episodes/connectivity height a word",
+     lambda c: (["make-episodes", "--scenes", str(c.set()), "--out", "eps", "-q"],
+                edit(c.set() / "tiny00" / "connectivity.json", lambda e: _set_field(e, [0, "height"], "tall")) and "'height'")),
+    ("make-episodes/connectivity included a word",
+     lambda c: (["make-episodes", "--scenes", str(c.set()), "--out", "eps", "-q"],
+                edit(c.set() / "tiny00" / "connectivity.json", lambda e: _set_field(e, [0, "included"], "yes")) and "'included'")),
+    ("make-episodes/no viewpoint included",
+     lambda c: (["make-episodes", "--scenes", str(c.set()), "--out", "eps", "-q"],
+                edit(c.set() / "tiny00" / "connectivity.json", lambda e: [x.update(included=False) for x in e] and None)
+                and "no viewpoint is included")),
+    ("check-scenes/scenes.txt empty",
+     lambda c: (["check-scenes", "--scenes", str(c.set())], write(c.set() / "scenes.txt", "# nothing\n") and "lists no")),
+    ("check-scenes/scenes.txt lists a scene twice",
+     lambda c: (["check-scenes", "--scenes", str(c.set())], write(c.set() / "scenes.txt", "tiny00\ntiny01\ntiny00\n")
+                and "line 3")),
+    ("check-scenes/scenes.txt id with an underscore",
+     lambda c: (["check-scenes", "--scenes", str(c.set())], write(c.set() / "scenes.txt", "tiny00\nbad_id\n")
+                and "scenes.txt line 2")),
+    ("show-scene/room polygon empty",
+     lambda c: (["show-scene", "--scenes", str(c.set()), "--scene", "tiny03", "--out", "m.png"],
+                edit(c.set() / "tiny03" / "scene.json", lambda s: _set_field(s, ["rooms", 0, "polygon"], []))
+                and "rooms[0].polygon")),
     # ------------------------------------------------------------------ a mesh of one's own
     ("build-scenes/mesh not found",
      lambda c: (["build-scenes", "--from-mesh", "nosuch.obj", "--scene-id", "m", "--out", "s"], "nosuch.obj")),
@@ -262,6 +340,18 @@ CASES = [
     ("evaluate/episodes not UTF-8",
      lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json", *c.agent_args(**{"--data": c.episodes()})],
                 not_utf8(c.episodes() / "R2R_val_unseen.json") and "R2R_val_unseen.json")),
+    ("evaluate/split empty",
+     lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json", *c.agent_args(**{"--data": c.episodes()})],
+                write(c.episodes() / "R2R_val_unseen.json", "[]") and "no episodes")),
+    ("evaluate/path_id twice",
+     lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json", *c.agent_args(**{"--data": c.episodes()})],
+                edit(c.episodes() / "R2R_val_unseen.json", lambda e: e.append(e[0])) and "appears twice")),
+    ("evaluate/vocab with a word twice",
+     lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json", *c.agent_args(**{"--data": c.episodes()})],
+                write(c.episodes() / "vocab.txt", (c.episodes() / "vocab.txt").read_text() + "the\n") and "listed twice")),
+    ("train-base/train split empty",
+     lambda c: (["train-base", "--out", "b/model.pt", *c.agent_args(**{"--data": c.episodes()})],
+                write(c.episodes() / "R2R_train.json", "[]") and "R2R_train.json")),
     ("evaluate/vocab missing",
      lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json", *c.agent_args(**{"--data": c.episodes()})],
                 (c.episodes() / "vocab.txt").unlink() or "vocab.txt")),
@@ -284,6 +374,29 @@ CASES = [
     ("evaluate/store empty",
      lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json",
                  *c.agent_args(**{"--features": h5(c.tmp / "f.h5", lambda f: None)})], "no datasets")),
+    ("evaluate/store attribute of the wrong type",
+     lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json",
+                 *c.agent_args(**{"--features": store_with(c, lambda f: f.attrs.__setitem__("encoder_dim", "big"))})],
+                "'encoder_dim'")),
+    ("evaluate/store attribute an array",
+     lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json",
+                 *c.agent_args(**{"--features": store_with(c, lambda f: f.attrs.__setitem__("vfov", [60.0, 60.0]))})],
+                "'vfov'")),
+    ("evaluate/store complete a word",
+     lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json",
+                 *c.agent_args(**{"--features": store_with(c, lambda f: f.attrs.__setitem__("complete", "yes"))})],
+                "'complete'")),
+    ("evaluate/store dtype attribute wrong",
+     lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json",
+                 *c.agent_args(**{"--features": store_with(c, lambda f: f.attrs.__setitem__("dtype", "float64"))})],
+                "'dtype'")),
+    ("evaluate/store of another scene set",
+     lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json",
+                 *c.agent_args(**{"--features": store_with(c, lambda f: f.attrs.__setitem__("scene_set", "other-v9"))})],
+                "scene_set")),
+    ("evaluate/store features NaN",
+     lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json", *c.agent_args(**{"--features": store_with(c, _all_nan)})],
+                "NaN")),
     ("merge-features/input missing",
      lambda c: (["merge-features", "--out", "m.h5", str(shard(c, "a.h5", 0, 2)), "nosuch.h5"], "nosuch.h5")),
     ("merge-features/input truncated",
@@ -324,6 +437,21 @@ CASES = [
     ("evaluate/checkpoint without weights",
      lambda c: (["evaluate", "--checkpoint", str(checkpoint(c, "m.pt", lambda s: s.pop("model"))), "--out", "e.json",
                  *c.agent_args()], "m.pt")),
+    ("evaluate/checkpoint weights NaN",
+     lambda c: (["evaluate", "--checkpoint", str(checkpoint(c, "m.pt", _nan_weight)), "--out", "e.json", *c.agent_args()],
+                "NaN")),
+    ("evaluate/checkpoint heads that do not divide",
+     lambda c: (["evaluate", "--checkpoint", str(checkpoint(c, "m.pt", lambda s: s["model_config"].update(heads=5))),
+                 "--out", "e.json", *c.agent_args()], "heads=5")),
+    ("evaluate/checkpoint frame unknown",
+     lambda c: (["evaluate", "--checkpoint", str(checkpoint(c, "m.pt", lambda s: s["model_config"].update(frame="moon"))),
+                 "--out", "e.json", *c.agent_args()], "frame")),
+    ("evaluate/checkpoint max_actions a word",
+     lambda c: (["evaluate", "--checkpoint", str(checkpoint(c, "m.pt", lambda s: s["train_config"].update(max_actions="many"))),
+                 "--out", "e.json", *c.agent_args()], "max_actions")),
+    ("evaluate/checkpoint max_actions negative",
+     lambda c: (["evaluate", "--checkpoint", str(checkpoint(c, "m.pt", lambda s: s["train_config"].update(max_actions=-1))),
+                 "--out", "e.json", *c.agent_args()], "max_actions")),
     ("train-base/resumed checkpoint truncated",
      lambda c: (["train-base", "--out", str(truncate(c.copy(c.base, "m.pt"))), *c.agent_args()], "m.pt")),
     ("train-base/config.json beside it malformed",
@@ -353,12 +481,26 @@ CASES = [
      lambda c: (["report", str(results(c, lambda r: r.update(sr_matrix=[[1.0, 2.0]]))), "--out", "rep"], "sr_matrix")),
     ("report/domains not a list",
      lambda c: (["report", str(results(c, lambda r: r.update(domains="tiny01"))), "--out", "rep"], "domains")),
+    ("report/method name too long",
+     lambda c: (["report", str(results(c, lambda r: r.update(method="m" * 300))), "--out", "rep"], "characters long")),
+    ("report/success rate out of range",
+     lambda c: (["report", str(results(c, lambda r: r.update(sr_matrix=[[-50.0, 20.0]] * 3))), "--out", "rep"], "[0, 100]")),
+    ("report/a domain twice",
+     lambda c: (["report", str(results(c, lambda r: r.update(domains=["tiny01", "tiny01"]))), "--out", "rep"], "twice")),
+    ("report/seed negative",
+     lambda c: (["report", str(results(c, lambda r: r.update(seed=-3))), "--out", "rep"], "'seed'")),
     ("report/no results", lambda c: (["report", str((c.tmp / "empty").mkdir() or c.tmp / "empty"), "--out", "rep"], "results.json")),
     ("report/--out a file", lambda c: (["report", str(results(c)), "--out", str(garbage(c.tmp / "rep"))], "rep")),
     # ------------------------------------------------------------------ outputs of the wrong kind
     ("evaluate/--out a folder",
      lambda c: (["evaluate", "--checkpoint", "random", "--out", str((c.tmp / "e").mkdir() or c.tmp / "e"), *c.agent_args()],
                 "e")),
+    ("evaluate/--out a dangling symlink",
+     lambda c: (["evaluate", "--checkpoint", "random", "--out", str((c.tmp / "e.json").symlink_to("/nonexistent/zz") or
+                                                                    c.tmp / "e.json"), *c.agent_args()], "symbolic link")),
+    ("render-features/--out a device",
+     lambda c: (["render-features", "--scenes", str(c.tiny_dir), "--out", "/dev/null", "--workers", "0", "-q", *WD],
+                "not a regular file")),
     ("render-panorama/--out a folder",
      lambda c: (["render-panorama", "--scenes", str(c.tiny_dir), "--scene", "tiny00", "--resolution", "16",
                  "--out", str((c.tmp / "p.png").mkdir() or c.tmp / "p.png")], "p.png")),
@@ -402,7 +544,7 @@ CASES = [
 
 
 def _snapshot(root: Path) -> dict[str, tuple[int, int]]:
-    return {str(p.relative_to(root)): (p.stat().st_size, p.stat().st_mtime_ns) for p in root.rglob("*")}
+    return {str(p.relative_to(root)): (p.lstat().st_size, p.lstat().st_mtime_ns) for p in root.rglob("*")}
 
 
 @pytest.mark.parametrize("build", [b for _, b in CASES], ids=[i for i, _ in CASES])
@@ -465,3 +607,15 @@ def test_the_undamaged_inputs_pass(tmp_path, monkeypatch, capsys, tiny_dir, tiny
     assert main(["check-scenes", "--scenes", str(c.set())]) == 0
     assert main(["dataset-stats", str(c.episodes()), "--out", "s.png"]) == 0
     capsys.readouterr()
+
+
+def test_check_scenes_reports_a_damaged_connectivity_file(tmp_path, capsys, tiny_dir):
+    """check-scenes is a checker: a connectivity file it cannot use is a failed check (exit 1, named), not a crash."""
+    d = tmp_path / "set"
+    shutil.copytree(tiny_dir, d)
+    edit(d / "tiny00" / "connectivity.json", lambda e: [x.update(included=False) for x in e] and None)
+    edit(d / "tiny01" / "connectivity.json", lambda e: _set_field(e, [0, "height"], "tall"))
+    assert main(["check-scenes", "--scenes", str(d)]) == 1
+    cap = capsys.readouterr()
+    assert "Traceback" not in cap.err
+    assert "no viewpoint is included" in cap.out and "'height'" in cap.out and "3/5" in cap.out, cap.out

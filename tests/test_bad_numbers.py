@@ -59,6 +59,13 @@ BAD = [
     (["train-base", "--device", "tpu"], "--device"),
     (["render-features", "--device", "cuda:x"], "--device"),
     (["run-continual", "--device", "cuda:7"], "--device"),  # no CUDA on the test machines; with one, no cuda:7
+    (["train-base", "--set", "hidden=32", "--set", "heads=5"], "not divisible by heads=5"),
+    (["train-base", "--set", "max_text=2"], "max_text=2"),
+    (["train-base", "--set", "max_steps=4"], "max_steps=4"),
+    (["render-features", "--resolution", "16"], "--resolution"),
+    (["render-features", "--shard", " 0/2"], "--shard"),
+    (["run-continual", "--methods", "finetune,finetune"], "named twice"),
+    (["run-continual", "--methods", ","], "--methods"),
     (["nosuch-command"], "invalid choice"),
 ]
 

@@ -33,7 +33,7 @@ def _commands(tmp_path, tiny_dir, tiny_store, tiny_data, cl_base):
     return {
         "build-scenes": (tmp_path / "s", ["build-scenes", "--set", "tiny", "--out", str(tmp_path / "s"), "-q"]),
         "render-features": (tmp_path / "f.h5", ["render-features", "--scenes", str(tiny_dir), "--out", str(tmp_path / "f.h5"),
-                                                "--resolution", "16", "--workers", "0", "-q"]),
+                                                "--resolution", "32", "--workers", "0", "-q"]),
         "merge-features": (tmp_path / "m.h5", ["merge-features", "--out", str(tmp_path / "m.h5"), str(tiny_store)]),
         "make-episodes": (tmp_path / "eps", ["make-episodes", "--scenes", str(tiny_dir), "--out", str(tmp_path / "eps"), "-q"]),
         "train-base": (tmp_path / "b" / "model.pt", ["train-base", "--out", str(tmp_path / "b" / "model.pt"), "--iterations", "1",

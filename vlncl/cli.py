@@ -195,6 +195,9 @@ def cmd_render_features(a: argparse.Namespace) -> int:
     from .features.extract import render_features
 
     device = _compute(a)  # a bad --device fails before anything is built
+    from .features.extract import parse_shard
+
+    parse_shard(a.shard)  # so does a bad --shard
     if a.out:
         check_out_file(a.out)
     preset = get_preset(a.preset)
@@ -254,11 +257,11 @@ def cmd_dataset_stats(a: argparse.Namespace) -> int:
 def cmd_train_base(a: argparse.Namespace) -> int:
     import json
 
-    from .agent.pipeline import base_checkpoint_path, prepare, split_overrides, train_base
+    from .agent.pipeline import base_checkpoint_path, check_settings, prepare, train_base
     from .agent.trainer import rank0_first
 
     sets = _parse_sets(a.set)
-    split_overrides(sets)  # a bad --set fails before anything is built
+    check_settings(a.preset, sets, a.frame)  # a bad --set fails before anything is built
     device = _compute(a)
     out = check_out_file(a.out) if a.out else base_checkpoint_path(a.workdir, a.preset, a.seed, a.blind)
     inp = rank0_first(lambda: prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed,
@@ -298,7 +301,7 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
     mcfg = model.cfg
     env = build_env(inp, a.observations, state.get("train_config", {}).get("max_actions", 15))
     check_features(a.checkpoint, state, env.obs)
-    tok = Tokenizer.load(inp.data / "vocab.txt")
+    tok = Tokenizer.load(inp.data / "vocab.txt", max_length=mcfg.max_text)
     if len(tok) != mcfg.vocab_size:
         raise VlnclError(f"{a.checkpoint}: vocabulary of {mcfg.vocab_size} words, but {inp.data}/vocab.txt has {len(tok)}")
     eps = load_episodes(inp.data / f"R2R_{a.split}.json", env.graphs)
@@ -378,6 +381,11 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
     from .report import ensure_run_plots, table_all_metrics, write_report
 
     methods = available() if a.methods == "all" else [m.strip() for m in (a.methods or a.method).split(",") if m.strip()]
+    if not methods:
+        raise VlnclError(f"--methods {a.methods!r}: name at least one method (or 'all'); known: {', '.join(available())}")
+    twice = sorted({m for m in methods if methods.count(m) > 1})
+    if twice:
+        raise VlnclError(f"--methods: {', '.join(twice)} named twice; each method runs once per seed")
     for m in methods:
         get_strategy(m)  # an unknown name fails before anything is built
     params = _params_by_method(methods, _parse_sets(a.set))
@@ -527,7 +535,8 @@ def build_parser() -> argparse.ArgumentParser:
                                    "Resumable and crash-safe; --shard splits the work across machines.")
     f.add_argument("--scenes", help="scene-set folder (default: the preset's set, built if missing)")
     f.add_argument("--out", help="output .h5 (default: WORKDIR/features/<set>-<encoder>-r<R>-fov<V>.h5)")
-    f.add_argument("--resolution", type=count(8, 1024), help="pixels per view side (default: the preset's: tiny 64, default 128, paper 224)")
+    f.add_argument("--resolution", type=count(32, 1024), help="pixels per view side, 32 to 1024 (the CNN downsamples "
+                   "32 times; default: the preset's: tiny 64, default 128, paper 224)")
     f.add_argument("--vfov", type=real(1.0, 170.0), help="vertical field of view in degrees (default 60)")
     f.add_argument("--encoder", default="efficientnet-lite0", help="encoder name (default efficientnet-lite0)")
     f.add_argument("--encoder-backend", default="auto", choices=["auto", "torch", "onnxruntime"],
@@ -640,7 +649,8 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(a, "command", None):
         parser.print_help()
         return 2
-    logging.basicConfig(level=logging.WARNING if a.quiet else logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+    logging.getLogger("vlncl").setLevel(logging.WARNING if a.quiet else logging.INFO)  # not other libraries' info
     try:
         return int(a.func(a) or 0)
     except VlnclError as e:

@@ -17,6 +17,9 @@ from typing import Any, Iterator
 from .errors import VlnclError
 
 
+MAX_ID = 128  # ids become parts of file names (plots, stores), which are at most 255 bytes
+
+
 def check_id(value, what: str, source: str) -> str:
     """The one rule for every id that becomes part of a path or an HDF5 key (scene, scan, viewpoint, split...).
 
@@ -32,6 +35,7 @@ def check_id(value, what: str, source: str) -> str:
         else "contains '..'" if ".." in value
         else "contains a control character" if any(ord(c) < 32 or ord(c) == 127 for c in value)
         else "is an absolute path" if os.path.isabs(value) or value.startswith("~")
+        else f"is {len(value)} characters long (at most {MAX_ID} fit in file names)" if len(value) > MAX_ID
         else None
     )
     if bad:
@@ -68,6 +72,10 @@ def check_out_file(path: str | os.PathLike, flag: str = "--out") -> Path:
     p = Path(path)
     if p.is_dir():
         raise VlnclError(f"{p}: is a folder; {flag} wants a file path")
+    if p.is_symlink() and not p.exists():
+        raise VlnclError(f"{p}: is a dangling symbolic link; refusing to write through or over it ({flag})")
+    if p.exists() and not p.is_file():
+        raise VlnclError(f"{p}: is not a regular file (a device, FIFO or socket); {flag} wants a file path")
     blocker = _blocking_file(p)
     if blocker is not None:
         raise VlnclError(f"{p}: cannot be written: {blocker} is a file, not a folder ({flag})")

@@ -70,7 +70,14 @@ def load_results(paths: list[str | Path]) -> list[dict]:
         check_id(r["method"], "method (field 'method')", str(f))  # and of heatmap names
         check_shape(r, RESULTS_SHAPE, str(f))
         T = len(r["domains"])
+        if len(set(r["domains"])) != T:
+            raise VlnclError(f"{f}: field 'domains': a domain is listed twice")
+        if not 0 <= r["seed"] < 2**63:
+            raise VlnclError(f"{f}: field 'seed': expected a seed in [0, 2^63), got {r['seed']}")
         for k in ("sr_matrix", "osr_matrix"):
+            bad = [v for row in r[k] for v in row if not 0 <= v <= 100]
+            if bad:
+                raise VlnclError(f"{f}: field {k!r}: a success rate is a percentage in [0, 100], got {bad[0]:g}")
             if T < 1 or len(r[k]) != T + 1 or any(len(row) != T for row in r[k]):
                 raise VlnclError(f"{f}: field {k!r}: expected {T + 1} rows of {T} scores (the base agent, then one row "
                                  f"per domain learned, for the {T} domains), got "

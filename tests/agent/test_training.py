@@ -84,21 +84,23 @@ def test_checkpoint_of_another_config_is_refused(setup, tmp_path):
 
 
 def test_nan_loss_stops_and_keeps_last_good_checkpoint(setup, tiny_store, tmp_path):
-    """Corrupt features (NaN in the store) make the loss NaN: training stops with a message, the checkpoint stays."""
-    import shutil
+    """Features that turn NaN make the loss NaN: training stops with a message, the checkpoint stays.
 
-    import h5py
+    (A store holding NaN is refused when it is read; these come from an observation provider of one's own.)
+    """
+    import numpy as np
+
+    class Poisoned(StoreObservations):
+        def features(self, scan, viewpoint):
+            f = super().features(scan, viewpoint).copy()
+            f[0, 0] = np.nan
+            return f
 
     env, tok, eps, mcfg = setup
     ck = tmp_path / "ck.pt"
     train(mcfg, _cfg(iterations=3, ckpt_every=3), env, tok, eps, ck, progress=False)
     good = ck.read_bytes()
-    bad_store = tmp_path / "nan.h5"
-    shutil.copy(tiny_store, bad_store)
-    with h5py.File(bad_store, "r+") as f:
-        for k in f.keys():
-            f[k][0, 0] = float("nan")
-    bad_env = NavEnv(env.graphs, StoreObservations(bad_store), max_actions=10)
+    bad_env = NavEnv(env.graphs, Poisoned(tiny_store), max_actions=10)
     with pytest.raises(VlnclError, match="loss became nan at iteration 3.*keeping the last good checkpoint"):
         train(mcfg, _cfg(iterations=6), bad_env, tok, eps, ck, progress=False)
     assert ck.read_bytes() == good

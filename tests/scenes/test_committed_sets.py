@@ -119,7 +119,7 @@ def test_checks_can_fail(tmp_path, tiny_dir):
     entries = json.loads((d / "connectivity.json").read_text())
     entries[2]["pose"] = entries[2]["pose"][:12]
     (d / "connectivity.json").write_text(json.dumps(entries))
-    assert any("16 numbers" in p for p in check_scene(d))
+    assert any("16 finite numbers" in p for p in check_scene(d))
 
 
 def test_warning_capture_sees_a_real_warning(tmp_path):

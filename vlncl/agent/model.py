@@ -53,6 +53,22 @@ class ModelConfig:
     frame: str = "world"
 
 
+def config_problems(cfg: ModelConfig, max_actions: int | None = None) -> list[str]:
+    """What makes a model config unbuildable or unrunnable (empty: fine). ``max_actions`` is the run's episode cap."""
+    out = []
+    if cfg.hidden % cfg.heads:
+        out.append(f"hidden={cfg.hidden} is not divisible by heads={cfg.heads}")
+    if cfg.hidden % 4:
+        out.append(f"hidden={cfg.hidden} is not divisible by 4 (the 2-D position encoding takes hidden/4 per part)")
+    if cfg.max_text < 3:
+        out.append(f"max_text={cfg.max_text}: an instruction needs at least 3 tokens (<cls>, a word, <sep>)")
+    if cfg.frame not in ("world", "start"):
+        out.append(f"frame={cfg.frame!r}: expected 'world' or 'start'")
+    if max_actions is not None and cfg.max_steps < max_actions + 1:
+        out.append(f"max_steps={cfg.max_steps} is below max_actions + 1 = {max_actions + 1} (one step embedding per action)")
+    return out
+
+
 def sincos_position(xy: torch.Tensor, dim: int, scale: float = 10.0) -> torch.Tensor:
     """Sinusoidal encoding of 2D positions in metres: (..., 2) -> (..., dim)."""
     quarter = dim // 4

@@ -141,6 +141,19 @@ POSITIVE = {"hidden", "heads", "cross_layers", "max_text", "max_steps", "grid", 
             "batch_size", "lr", "eval_every", "ckpt_every", "max_actions"}
 
 
+def check_settings(preset: str, sets: dict, frame: str | None = None) -> None:
+    """Refuse --set values that make a model that cannot be built or run, before anything is read or built."""
+    from .model import ModelConfig, config_problems
+    from .trainer import TrainConfig
+
+    m_set, t_set, _ = split_overrides(sets)
+    sizes = PRESET_TRAIN[preset]
+    mcfg = ModelConfig(vocab_size=8, **{**sizes["model"], **m_set, **({"frame": frame} if frame else {})})
+    problems = config_problems(mcfg, {**sizes["train"], **t_set}.get("max_actions", TrainConfig.max_actions))
+    if problems:
+        raise VlnclError(f"train-base settings: {'; '.join(problems)}")
+
+
 def split_overrides(sets: dict) -> tuple[dict, dict, dict]:
     """Route ``--set`` keys of train-base to the model, training and loss-weight configs.
 
@@ -204,6 +217,12 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
                            **{**sizes["model"], **m_set, **({"frame": frame} if frame else {})})
     except (TypeError, ValueError) as e:
         raise VlnclError(f"train-base settings: {e}") from None
+    from .model import config_problems
+
+    problems = config_problems(mcfg, tcfg.max_actions)
+    if problems:
+        raise VlnclError(f"train-base settings: {'; '.join(problems)}")
+    tok.max_length = mcfg.max_text  # instructions are cut to what the model has positions for
     eps = {sp: load_episodes(inp.data / f"R2R_{sp}.json", env.graphs) for sp in ("train", "val_seen", "val_unseen")}
     out = Path(out)
     check_same_inputs(out, inp)  # resuming another run's checkpoint would mix two datasets

@@ -26,7 +26,8 @@ from ..errors import VlnclError
 from ..io import atomic_write_bytes
 from ..metrics import Geodesic, episode_metrics, summarise
 from .env import NavEnv
-from .model import ModelConfig, Navigator
+from ..values import check_setting
+from .model import ModelConfig, Navigator, config_problems
 from .rollout import Batcher, LossWeights, rollout
 
 
@@ -106,6 +107,15 @@ def load_checkpoint(path: Path, mcfg: ModelConfig | None = None) -> dict:
     bad = [k for k, v in state["model"].items() if not isinstance(v, torch.Tensor)]
     if bad:
         raise VlnclError(f"{path}: weight {bad[0]!r} is not a tensor")
+    tc = state.get("train_config", {})
+    for k, default in (("max_actions", 15), ("blind", False)):
+        if k in tc:
+            check_setting(k, tc[k], default, f"{path}: train_config")
+    if "max_actions" in tc and tc["max_actions"] < 1:
+        raise VlnclError(f"{path}: train_config max_actions={tc['max_actions']}: expected at least 1")
+    bad = [k for k, v in state["model"].items() if v.is_floating_point() and not torch.isfinite(v).all()]
+    if bad:
+        raise VlnclError(f"{path}: weight {bad[0]!r} holds NaN or infinite values ({len(bad)} such tensors)")
     model_config(path, state)  # unknown fields or values of the wrong type fail here
     if mcfg is not None:
         # A field the checkpoint predates takes its default (new fields default to the old behaviour).
@@ -121,8 +131,6 @@ def model_config(path, state: dict) -> ModelConfig:
     """The checkpoint's :class:`ModelConfig`: each field known and of its type (a field it predates takes its default)."""
     from dataclasses import fields
 
-    from ..values import check_setting
-
     saved = state["model_config"]
     known = {f.name: f.default for f in fields(ModelConfig)}
     unknown = sorted(set(saved) - set(known))
@@ -137,7 +145,11 @@ def model_config(path, state: dict) -> ModelConfig:
         out[k] = check_setting(k, v, default, f"{path}: model_config")
         if isinstance(v, (int, float)) and not isinstance(v, bool) and k not in ("dropout", "feat_dropout") and not v > 0:
             raise VlnclError(f"{path}: model_config {k}={v!r}: expected a number above 0")
-    return ModelConfig(**out)
+    cfg = ModelConfig(**out)
+    problems = config_problems(cfg, state.get("train_config", {}).get("max_actions"))
+    if problems:
+        raise VlnclError(f"{path}: model_config cannot be built: {'; '.join(problems)}")
+    return cfg
 
 
 def load_navigator(path, state: dict, device: str = "cpu") -> Navigator:

@@ -105,7 +105,7 @@ class Run:
         self.max_actions = int(state.get("train_config", {}).get("max_actions", 15))
         self.env = build_env(inp, "store", self.max_actions)
         check_features(self.base, state, self.env.obs)
-        self.tok = Tokenizer.load(inp.data / "vocab.txt")
+        self.tok = Tokenizer.load(inp.data / "vocab.txt", max_length=self.mcfg.max_text)
         if len(self.tok) != self.mcfg.vocab_size:
             raise VlnclError(f"{self.base}: made for a vocabulary of {self.mcfg.vocab_size} words, "
                              f"but {inp.data / 'vocab.txt'} has {len(self.tok)}; use the episodes it was trained with")
@@ -134,7 +134,7 @@ class Run:
                 raise VlnclError(f"{path}: domain {d.scan} has an empty adaptation stream or held-out part")
         test_file = inp.data / "R2R_test_unseen.json"
         # Genuine R2R ships test_unseen without paths, so a data folder may lack it: then Table 2 is skipped.
-        self.test = load_episodes(test_file, self.env.graphs) if test_file.is_file() else []
+        self.test = load_episodes(test_file, self.env.graphs, allow_empty=True) if test_file.is_file() else []
         items = [t for d in self.domains for t in expand_instructions(d.adapt)]
         scans = sorted({e["scan"] for e in eps} | {e["scan"] for e in self.test})
         self.dists = {s: Geodesic(self.env.graphs[s]) for s in scans}

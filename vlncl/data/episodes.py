@@ -115,6 +115,10 @@ def make_episodes(scenes_dir: str | Path, out: str | Path, cfg: EpisodeConfig | 
     for scan in tqdm(ids, desc="make-episodes", unit="scene", disable=not progress):
         scene = read_scene(scenes_dir / scan)
         graph = load_graph(scenes_dir / scan / "connectivity.json")
+        extra = sorted(set(graph.nodes) - {v["id"] for v in scene["viewpoints"]})
+        if extra:
+            raise VlnclError(f"{scenes_dir / scan / 'connectivity.json'}: viewpoint {extra[0]!r} is not in "
+                             f"{scenes_dir / scan / 'scene.json'} ({len(extra)} such); the two files must list the same viewpoints")
         idx = SceneIndex.from_scene(scene)
         rooms = {v["id"] for v in scene["viewpoints"] if "door" not in v}
         rng = np.random.default_rng([cfg.seed, ids.index(scan)])

@@ -42,12 +42,16 @@ class Graphs:
         return self._g[scan]
 
 
-def load_episodes(path: str | Path, graphs: Graphs) -> list[dict]:
-    """Read and validate an R2R JSON file; returns the episode records as they are."""
+def load_episodes(path: str | Path, graphs: Graphs, allow_empty: bool = False) -> list[dict]:
+    """Read and validate an R2R JSON file; returns the episode records as they are (an empty file is an error
+    unless ``allow_empty``)."""
     path = Path(path)
     data = read_json(path, "episode file")
     if not isinstance(data, list):
         raise VlnclError(f"{path}: expected a JSON list of episodes")
+    if not data and not allow_empty:
+        raise VlnclError(f"{path}: holds no episodes (an empty list)")
+    seen: dict = {}
     for k, ep in enumerate(data):
         pid = ep.get("path_id", f"#{k}") if isinstance(ep, dict) else f"#{k}"
         where = f"{path}: episode path_id={pid}"
@@ -57,6 +61,9 @@ def load_episodes(path: str | Path, graphs: Graphs) -> list[dict]:
             if f not in ep:
                 raise VlnclError(f"{where}: missing field '{f}'")
         check_shape(ep, EPISODE_SHAPE, where)
+        if str(ep["path_id"]) in seen:  # instr_id = path_id_k must name one instruction
+            raise VlnclError(f"{where}: path_id appears twice (also episode {seen[str(ep['path_id'])]})")
+        seen[str(ep["path_id"])] = k
         if not isinstance(ep["scan"], str) or ep["scan"] not in graphs:
             raise VlnclError(f"{where}: scan {ep['scan']!r} is not among the scenes in {graphs.root}")
         instr = ep["instructions"]

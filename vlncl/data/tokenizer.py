@@ -28,7 +28,13 @@ class Tokenizer:
         if max_length < 3:
             raise VlnclError("max_length must be at least 3 (<cls>, a word, <sep>)")
         self.vocab = list(vocab)
-        self.index = {w: i for i, w in enumerate(self.vocab)}
+        self.index = {}
+        for i, w in enumerate(self.vocab):
+            if not w or w != w.strip():
+                raise VlnclError(f"line {i + 1}: {w!r} is not a word (empty, or with spaces around it)")
+            if w in self.index:
+                raise VlnclError(f"line {i + 1}: word {w!r} is listed twice (also line {self.index[w] + 1})")
+            self.index[w] = i
         self.max_length = max_length
         self.pad_id, self.unk_id, self.cls_id, self.sep_id = (self.index[s] for s in SPECIALS)
 

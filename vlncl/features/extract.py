@@ -50,10 +50,12 @@ def list_jobs(scenes_dir: Path) -> tuple[list[Job], str]:
 def parse_shard(text: str | None) -> tuple[int, int]:
     if not text:
         return 0, 1
-    try:
-        i, n = (int(t) for t in text.split("/"))
-    except ValueError:
-        raise VlnclError(f"--shard must look like I/N (e.g. 0/4), got {text!r}") from None
+    import re
+
+    m = re.fullmatch(r"(\d{1,6})/(\d{1,6})", text)
+    if not m:
+        raise VlnclError(f"--shard must look like I/N (e.g. 0/4), got {text!r}")
+    i, n = int(m[1]), int(m[2])
     if not (n >= 1 and 0 <= i < n):
         raise VlnclError(f"--shard {text}: need N >= 1 and 0 <= I < N")
     return i, n
@@ -91,6 +93,8 @@ def render_features(
     from ..sim.render import RENDERER_VERSION, select_backend
 
     scenes_dir, out = Path(scenes_dir), Path(out)
+    if not 32 <= int(resolution) <= 1024:
+        raise VlnclError(f"resolution {resolution}: the encoder needs views of 32 to 1024 pixels (it downsamples 32 times)")
     jobs, scene_set = list_jobs(scenes_dir)
     si, sn = parse_shard(shard)
     jobs = [j for k, j in enumerate(jobs) if k % sn == si]
@@ -197,8 +201,8 @@ def render_features(
                         p.terminate()
         flush_encode()
         writer.write_part(dict(pending))
-    except VlnclError:
-        writer.abandon()  # an expected error before any part was written leaves nothing behind
+    except BaseException:
+        writer.abandon()  # a failure before any part was written leaves nothing behind (parts are kept to resume)
         raise
     bar.close()
     seconds = time.perf_counter() - t0

@@ -26,7 +26,8 @@ class ObservationProvider(Protocol):
 
 # What a checkpoint records of the features it was trained on; evaluating or continuing it on features
 # that differ in any of these is refused (the agent would read numbers from another network or view).
-FEATURE_RECORD = ("encoder", "encoder_dim", "encoder_weights", "encoder_version", "resolution", "vfov", "renderer_version")
+FEATURE_RECORD = ("encoder", "encoder_dim", "encoder_weights", "encoder_version", "resolution", "vfov", "renderer_version",
+                  "scene_set")
 
 
 def feature_record(obs) -> dict:

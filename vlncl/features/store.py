@@ -93,14 +93,50 @@ def _open(path: Path, what: str = "feature store"):
                          f"file: {str(e).splitlines()[0] if str(e) else type(e).__name__})") from e
 
 
-def _attrs(f) -> dict:
-    return {k: (v.decode() if isinstance(v, bytes) else v.item() if hasattr(v, "item") else v) for k, v in f.attrs.items()}
+# The type every known store attribute must have (a store of one's own may leave any of them out).
+ATTR_TYPES = {"encoder": str, "encoder_dim": int, "encoder_weights": str, "encoder_version": int, "resolution": int,
+              "vfov": float, "renderer": str, "renderer_version": int, "scene_set": str, "dtype": str,
+              "complete": bool, "n_viewpoints": int, "shard": str}
+
+
+def _scalar(v):
+    if isinstance(v, bytes):
+        return v.decode("utf-8", "replace")
+    if hasattr(v, "shape") and v.shape == ():
+        v = v.item()
+    return v.decode("utf-8", "replace") if isinstance(v, bytes) else v
+
+
+def _attrs(f, path=None) -> dict:
+    """A store's attributes as Python values, each known one checked for its type."""
+    import numpy as np
+
+    out = {k: _scalar(v) for k, v in f.attrs.items()}
+    for k, want in ATTR_TYPES.items():
+        if k not in out:
+            continue
+        v = out[k]
+        ok = (isinstance(v, (bool, np.bool_)) if want is bool
+              else isinstance(v, (int, np.integer)) and not isinstance(v, (bool, np.bool_)) if want is int
+              else isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, (bool, np.bool_))
+              and np.isfinite(v) if want is float
+              else isinstance(v, str))
+        if not ok:
+            raise VlnclError(f"{path or f.filename}: attribute {k!r} is {v!r}, expected "
+                             f"{ {bool: 'true or false', int: 'an integer', float: 'a finite number', str: 'a string'}[want]}")
+        out[k] = bool(v) if want is bool else int(v) if want is int else float(v) if want is float else v
+    if out.get("dtype") is not None:
+        try:
+            np.dtype(out["dtype"])
+        except TypeError:
+            raise VlnclError(f"{path or f.filename}: attribute 'dtype' is {out['dtype']!r}, not a numpy dtype") from None
+    return out
 
 
 def read_settings(path: str | Path) -> dict:
     """The attributes of a store (what made its features); an unreadable file is a VlnclError naming it."""
     with _open(Path(path)) as f:
-        return _attrs(f)
+        return _attrs(f, path)
 
 
 def check_dataset(path, k: str, d, dim: int | None = None) -> None:
@@ -126,7 +162,11 @@ class FeatureStore:
     def __init__(self, path: str | Path, expect: dict | None = None):
         self.path = Path(path)
         self._f = _open(self.path)
-        self.settings = _attrs(self._f)
+        try:
+            self.settings = _attrs(self._f, self.path)
+        except VlnclError:
+            self._f.close()
+            raise
         if self.settings.get("renderer", "").startswith("mujoco-") and not self.settings.get("complete"):
             self._f.close()
             raise VlnclError(f"{self.path}: an unfinished feature store (attribute 'complete' is not set); "
@@ -137,6 +177,10 @@ class FeatureStore:
             self._f.close()
             raise VlnclError(f"{self.path}: holds no datasets; expected one (36, D) dataset per viewpoint")
         check_dataset(self.path, first, self._f[first], self.dim)
+        got = str(self._f[first].dtype)
+        if self.settings.get("dtype") and got != self.settings["dtype"]:
+            self._f.close()
+            raise VlnclError(f"{self.path}: dataset {first!r} is {got}, but attribute 'dtype' says {self.settings['dtype']}")
         self.dim = self.dim or int(self._f[first].shape[1])
         if expect is not None:
             expect = {**current_versions(self.settings), **expect}
@@ -160,9 +204,12 @@ class FeatureStore:
         d = self._f[k]
         check_dataset(self.path, k, d, self.dim)
         try:
-            return d[()].astype(np.float32)
+            f = d[()].astype(np.float32)
         except OSError as e:  # a store cut short after its index was written
             raise VlnclError(f"{self.path}: dataset {k!r} cannot be read (the file is damaged or truncated)") from e
+        if not np.isfinite(f).all():
+            raise VlnclError(f"{self.path}: dataset {k!r} holds NaN or infinite values")
+        return f
 
     def close(self) -> None:
         self._f.close()

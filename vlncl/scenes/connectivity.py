@@ -12,6 +12,7 @@ and an edge only where both ends are included.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import networkx as nx
@@ -52,6 +53,7 @@ def validate_entries(entries, source: str) -> None:
     if not isinstance(entries, list) or not entries:
         raise VlnclError(f"{source}: expected a non-empty JSON list of viewpoints")
     n = len(entries)
+    seen: dict[str, int] = {}
     for k, e in enumerate(entries):
         where = f"{source}: entry {k}"
         if not isinstance(e, dict):
@@ -61,12 +63,24 @@ def validate_entries(entries, source: str) -> None:
                 raise VlnclError(f"{where}: missing field '{key}'")
         check_id(e["image_id"], "viewpoint id (field 'image_id')", where)
         where = f"{source}: viewpoint {e['image_id']}"
+        if e["image_id"] in seen:
+            raise VlnclError(f"{where}: viewpoint id {e['image_id']!r} appears twice (also entry {seen[e['image_id']]})")
+        seen[e["image_id"]] = k
+        where = f"{source}: viewpoint {e['image_id']}"
         pose = e["pose"]
-        if not (isinstance(pose, list) and len(pose) == 16 and all(isinstance(v, (int, float)) for v in pose)):
-            raise VlnclError(f"{where}: field 'pose' must be a list of 16 numbers")
+        if not (isinstance(pose, list) and len(pose) == 16 and all(
+                isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in pose)):
+            raise VlnclError(f"{where}: field 'pose' must be a list of 16 finite numbers")
+        if not isinstance(e["included"], bool):
+            raise VlnclError(f"{where}: field 'included' must be true or false, got {e['included']!r}")
+        h = e.get("height", 1.5)
+        if isinstance(h, bool) or not isinstance(h, (int, float)) or not math.isfinite(h):
+            raise VlnclError(f"{where}: field 'height' must be a finite number (metres), got {h!r}")
         for key in ("unobstructed", "visible"):
             if key in e and not (isinstance(e[key], list) and len(e[key]) == n and all(isinstance(v, bool) for v in e[key])):
                 raise VlnclError(f"{where}: field '{key}' must be a list of {n} booleans (one per viewpoint)")
+    if not any(e["included"] for e in entries):
+        raise VlnclError(f"{source}: no viewpoint is included (every 'included' is false)")
 
 
 def load_connectivity(path: str | Path) -> list[dict]:

@@ -8,14 +8,14 @@ from ..errors import VlnclError
 from ..io import NUMBER, Opt, Vec, check_id, read_json
 
 
-def check_scene_id(scene_id: str) -> str:
+def check_scene_id(scene_id: str, source: str = "") -> str:
     """Refuse ids that are empty, contain path separators or would escape the output folder."""
     import re
 
-    if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9.-]{0,63}", scene_id or "") or ".." in scene_id:
+    if not isinstance(scene_id, str) or not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9.-]{0,63}", scene_id) or ".." in scene_id:
         raise VlnclError(
-            f"invalid scene id {scene_id!r}: use 1-64 letters, digits, '-' or '.', starting with a letter or digit "
-            "(no '/', '_' or '..'; '_' separates scan and viewpoint in feature stores)"
+            f"{source + ': ' if source else ''}invalid scene id {scene_id!r}: use 1-64 letters, digits, '-' or '.', "
+            "starting with a letter or digit (no '/', '_' or '..'; '_' separates scan and viewpoint in feature stores)"
         )
     return scene_id
 
@@ -26,11 +26,20 @@ def read_id_list(p: Path, what: str) -> list[str]:
         text = p.read_text(encoding="utf-8")
     except UnicodeDecodeError as e:
         raise VlnclError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
-    out = []
+    out: dict[str, int] = {}
     for n, line in enumerate(text.splitlines(), 1):
+        if line.lstrip().startswith("#"):
+            continue  # a comment
         for tok in line.split():
-            out.append(check_id(tok, what, f"{p} line {n}"))
-    return out
+            check_id(tok, what, f"{p} line {n}")
+            if what == "scene id":
+                check_scene_id(tok, f"{p} line {n}")
+            if tok in out:
+                raise VlnclError(f"{p} line {n}: {what} {tok!r} is listed twice (also line {out[tok]})")
+            out[tok] = n
+    if not out:
+        raise VlnclError(f"{p}: lists no {what}s (one a line; '#' starts a comment)")
+    return list(out)
 
 
 def read_scene_ids(scenes_dir: str | Path) -> list[str]:
@@ -59,7 +68,7 @@ SCENE_SHAPE = {
     "scene_id?": str, "scene_set?": str, "camera_height?": NUMBER, "floor_z?": NUMBER,
     "viewpoints": [{"id": str, "position": Vec(3), "room?": Opt(str), "door?": Opt(str)}],
     "rooms?": [{"id": str, "type": str, "polygon": [Vec(2)]}],
-    "doors?": [{"id": str, "center": Vec(2), "rooms?": [str], "width?": NUMBER}],
+    "doors?": [{"id": str, "center": Vec(2), "rooms?": [str], "width?": NUMBER}],  # ids checked unique
     "objects?": [{"id": str, "category": str, "position": Vec(3), "room?": Opt(str), "walkable?": bool,
                   "bbox?": {"min": Vec(3), "max": Vec(3)}}],
 }
@@ -73,12 +82,45 @@ def read_scene(scene_dir: str | Path) -> dict:
     """
     p = Path(scene_dir) / "scene.json"
     s = read_json(p, "scene file", SCENE_SHAPE)
-    seen = set()
-    for k, v in enumerate(s["viewpoints"]):
-        vid = check_id(v["id"], "viewpoint id (field 'id')", f"{p}: viewpoints[{k}]")
-        if vid in seen:
-            raise VlnclError(f"{p}: viewpoints[{k}]: viewpoint id {vid!r} appears twice")
-        seen.add(vid)
     if not s["viewpoints"]:
         raise VlnclError(f"{p}: field 'viewpoints': the scene has no viewpoints")
+    if "camera_height" in s and not 0 < s["camera_height"] < 10:
+        raise VlnclError(f"{p}: field 'camera_height': expected metres in (0, 10), got {s['camera_height']}")
+    rooms = _unique(p, "rooms", s.get("rooms", []))
+    _unique(p, "viewpoints", s["viewpoints"])
+    _unique(p, "objects", s.get("objects", []))
+    doors = _unique(p, "doors", s.get("doors", []))
+    for k, r in enumerate(s.get("rooms", [])):
+        if len(r["polygon"]) < 3:
+            raise VlnclError(f"{p}: field 'rooms[{k}].polygon': a room needs at least 3 corners, got {len(r['polygon'])}")
+    for field in ("viewpoints", "objects", "doors"):
+        for k, item in enumerate(s.get(field, [])):
+            where = f"{p}: field '{field}[{k}]"
+            for c in item.get("position", []) + item.get("center", []):
+                if abs(c) > MAX_COORD:
+                    raise VlnclError(f"{where}': coordinate {c:g} is beyond {MAX_COORD:g} m")
+            if item.get("room") is not None and item["room"] not in rooms:
+                raise VlnclError(f"{where}.room': room {item['room']!r} is not among the scene's rooms")
+            for j, r in enumerate(item.get("rooms", [])):
+                if r not in rooms:
+                    raise VlnclError(f"{where}.rooms[{j}]': room {r!r} is not among the scene's rooms")
+            if item.get("door") is not None and item["door"] not in doors:
+                raise VlnclError(f"{where}.door': door {item['door']!r} is not among the scene's doors")
+            box = item.get("bbox")
+            if box and any(lo > hi for lo, hi in zip(box["min"], box["max"])):
+                raise VlnclError(f"{where}.bbox': min {box['min']} exceeds max {box['max']}")
+    for k, v in enumerate(s["viewpoints"]):
+        check_id(v["id"], "viewpoint id (field 'id')", f"{p}: viewpoints[{k}]")
     return s
+
+
+MAX_COORD = 1e4  # metres: a house is not 10 km across; bigger numbers are a broken file
+
+
+def _unique(p: Path, field: str, items: list[dict]) -> set[str]:
+    ids: dict[str, int] = {}
+    for k, item in enumerate(items):
+        if item["id"] in ids:
+            raise VlnclError(f"{p}: field '{field}[{k}].id': id {item['id']!r} appears twice (also {field}[{ids[item['id']]}])")
+        ids[item["id"]] = k
+    return set(ids)
