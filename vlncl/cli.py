@@ -65,6 +65,14 @@ def _compute(a: argparse.Namespace) -> str:
     return str(d)
 
 
+def _add_condition(p: argparse.ArgumentParser) -> None:
+    from .sim.conditions import CONDITIONS
+
+    p.add_argument("--condition", default="default", metavar="NAME",
+                   help="appearance condition the renderer applies: " + ", ".join(CONDITIONS) + " (default: default, "
+                   "the scene as built; see README 'Appearance conditions')")
+
+
 def _add_input_paths(p: argparse.ArgumentParser) -> None:
     """Scenes, features and episodes; each defaults to the preset's, built if missing."""
     p.add_argument("--scenes", help="scene-set folder (default: the preset's)")
@@ -176,14 +184,14 @@ def cmd_render_panorama(a: argparse.Namespace) -> int:
         vp = match[0]
     else:
         vp = next((v for v in vps if "door" not in v), vps[0])
-    with PanoramaRenderer(d / "scene.xml", a.resolution, a.vfov, depth=a.depth) as r:
+    with PanoramaRenderer(d / "scene.xml", a.resolution, a.vfov, depth=a.depth, condition=a.condition) as r:
         rgb, depth = r.render_panorama(vp["position"])
     img = labelled_grid(rgb)
     if depth is not None:
         img = np.concatenate([img, labelled_grid(depth_to_rgb(depth))], axis=0)
     ok, buf = cv2.imencode(".png", cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
     atomic_write_bytes(a.out, buf.tobytes())
-    print(f"wrote {a.out} (viewpoint {vp['id']} in {vp['room']})")
+    print(f"wrote {a.out} (viewpoint {vp['id']} in {vp.get('room')}, condition {a.condition})")
     return 0
 
 
@@ -196,23 +204,28 @@ def cmd_render_features(a: argparse.Namespace) -> int:
 
     device = _compute(a)  # a bad --device fails before anything is built
     from .features.extract import parse_shard
+    from .sim.conditions import get_condition
 
     parse_shard(a.shard)  # so does a bad --shard
+    cond = get_condition(a.condition)  # and an unknown --condition
+    if cond.vfov is not None and a.vfov is not None and a.vfov != cond.vfov:
+        raise VlnclError(f"--vfov {a.vfov:g}: condition {cond.name} sets the field of view to {cond.vfov:g} degrees; "
+                         "leave --vfov out")
     if a.out:
         check_out_file(a.out)
     preset = get_preset(a.preset)
     scenes = Path(a.scenes) if a.scenes else scenes_for(preset, a.workdir, progress=not a.quiet)
     res = a.resolution or preset.resolution
-    vfov = a.vfov or preset.vfov
+    vfov = cond.vfov or a.vfov or preset.vfov
     if a.out:
         out = Path(a.out)
     else:
         from .features.extract import list_jobs
 
-        out = features_path(a.workdir, list_jobs(scenes)[1], a.encoder, res, vfov)
+        out = features_path(a.workdir, list_jobs(scenes)[1], a.encoder, res, vfov, cond.name)
     enc = Encoder(a.encoder, backend=a.encoder_backend, device=device)
     summary = render_features(scenes, out, enc, resolution=res, vfov=vfov, workers=a.workers, shard=a.shard,
-                              progress=not a.quiet)
+                              progress=not a.quiet, condition=cond.name)
     print(json.dumps(summary))
     return 0
 
@@ -526,6 +539,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--resolution", type=count(8, 1024), default=256, help="pixels per view side (default 256)")
     r.add_argument("--vfov", type=real(1.0, 170.0), default=60.0, help="vertical field of view, degrees (default 60)")
     r.add_argument("--depth", action="store_true", help="add a depth grid below the RGB grid")
+    _add_condition(r)
     _add_common(r)
     r.set_defaults(func=cmd_render_panorama)
 
@@ -543,6 +557,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="auto: ONNX Runtime on a CPU, torch on a GPU")
     f.add_argument("--workers", type=count(0, 64), default=2, help="render processes, each with its own GL context (0: render in-process; default 2)")
     f.add_argument("--shard", help="I/N: take every N-th viewpoint starting at I")
+    _add_condition(f)
     _add_compute(f, "the encoder")
     _add_common(f, preset=True)
     f.set_defaults(func=cmd_render_features)

@@ -59,14 +59,19 @@ def scenes_for(preset: Preset, workdir: str | Path, progress: bool = True, built
     return out
 
 
-def features_path(workdir: str | Path, scene_set: str, encoder: str, resolution: int, vfov: float) -> Path:
+def features_path(workdir: str | Path, scene_set: str, encoder: str, resolution: int, vfov: float,
+                  condition: str | None = None) -> Path:
     """Default feature-store path, keyed by everything that changes the features.
 
     The encoder's and the renderer's versions are part of the name, so features made by an
-    earlier network or renderer are never picked up as this one's (they are kept, not overwritten).
+    earlier network or renderer are never picked up as this one's (they are kept, not overwritten);
+    so are an appearance condition's name and version (none for ``default``).
     """
     from .features.encoders import get_encoder_spec
+    from .sim.conditions import get_condition
     from .sim.render import RENDERER_VERSION
 
     ev = get_encoder_spec(encoder).version
-    return Path(workdir) / "features" / f"{scene_set}-{encoder}-v{ev}-rv{RENDERER_VERSION}-r{resolution}-fov{vfov:g}.h5"
+    cond = get_condition(condition)
+    tail = "" if cond.name == "default" else f"-{cond.name}-cv{cond.version}"  # the default keeps its old name
+    return Path(workdir) / "features" / f"{scene_set}-{encoder}-v{ev}-rv{RENDERER_VERSION}-r{resolution}-fov{vfov:g}{tail}.h5"

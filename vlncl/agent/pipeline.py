@@ -32,6 +32,7 @@ class Inputs:
     resolution: int
     vfov: float
     encoder: str
+    condition: str = "default"  # the appearance condition the features are rendered under
 
 
 def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, features: str | None = None,
@@ -63,6 +64,9 @@ def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, fe
 
         st = read_settings(feats)  # not HDF5: the error names the file
         res, vfov, encoder = int(st.get("resolution", res)), float(st.get("vfov", vfov)), str(st.get("encoder", encoder))
+        condition = str(st.get("condition", "default"))
+    else:
+        condition = "default"
     t, build = time.perf_counter(), need_features and not feats.is_file()
     if build:
         from ..features.encoders import Encoder
@@ -74,7 +78,7 @@ def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, fe
     if build:
         make_episodes(sc, dd, EpisodeConfig.for_preset(preset_name, seed=seed), progress=progress)
     took("episodes", t, build)
-    return Inputs(sc, feats, dd, res, vfov, encoder)
+    return Inputs(sc, feats, dd, res, vfov, encoder, condition)
 
 
 def wall_time(seconds: float) -> str:
@@ -91,9 +95,11 @@ def build_env(inp: Inputs, observations: str = "store", max_actions: int = 15):
     if observations == "live":
         from ..features.encoders import Encoder
 
-        obs = LiveObservations(inp.scenes, Encoder(inp.encoder), resolution=inp.resolution, vfov=inp.vfov)
+        obs = LiveObservations(inp.scenes, Encoder(inp.encoder), resolution=inp.resolution, vfov=inp.vfov,
+                               condition=inp.condition)
     else:
-        obs = StoreObservations(inp.features, expect={"resolution": inp.resolution, "vfov": inp.vfov, "encoder": inp.encoder})
+        obs = StoreObservations(inp.features, expect={"resolution": inp.resolution, "vfov": inp.vfov, "encoder": inp.encoder,
+                                                      "condition": inp.condition})
     return NavEnv(graphs, obs, max_actions=max_actions)
 
 

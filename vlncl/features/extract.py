@@ -73,6 +73,7 @@ def render_features(
     dtype: str = "float16",
     progress: bool = True,
     max_viewpoints: int | None = None,
+    condition: str | None = None,
 ) -> dict:
     """Render and encode every (missing) viewpoint of ``scenes_dir`` into the store ``out``.
 
@@ -86,12 +87,17 @@ def render_features(
         dtype: stored dtype (``float16`` as in HAMT/DUET files, or ``float32``).
         progress: show a progress bar with views/s.
         max_viewpoints: stop after this many new viewpoints without finishing (for tests of resuming).
+        condition: an appearance condition (:mod:`vlncl.sim.conditions`; default: none); one that sets the
+            field of view replaces ``vfov``.
 
     Returns:
         A summary: viewpoints rendered now, total, seconds, views/s, and whether the store is complete.
     """
+    from ..sim.conditions import get_condition
     from ..sim.render import RENDERER_VERSION, select_backend
 
+    cond = get_condition(condition)
+    vfov = cond.vfov if cond.vfov is not None else vfov
     scenes_dir, out = Path(scenes_dir), Path(out)
     if not 32 <= int(resolution) <= 1024:
         raise VlnclError(f"resolution {resolution}: the encoder needs views of 32 to 1024 pixels (it downsamples 32 times)")
@@ -106,6 +112,7 @@ def render_features(
         "renderer": f"mujoco-{renderer}",
         "renderer_version": RENDERER_VERSION,
         "scene_set": scene_set,
+        **cond.describe(),
         "dtype": dtype,
         "layout": "HAMT/DUET: dataset {scan}_{viewpoint} of shape (36, D); views 0-11 down, 12-23 level, 24-35 up",
     }
@@ -154,7 +161,7 @@ def render_features(
                     if j.scan != current:
                         if r is not None:
                             r.close()
-                        r = PanoramaRenderer(scenes_dir / j.scan / "scene.xml", resolution, vfov)
+                        r = PanoramaRenderer(scenes_dir / j.scan / "scene.xml", resolution, vfov, condition=cond.name)
                         current = j.scan
                     take(j.scan, j.viewpoint, r.render_panorama(j.position)[0])
             finally:
@@ -169,7 +176,7 @@ def render_features(
             n_workers = min(workers, len(chunks))
             for _ in range(n_workers):
                 tasks.put(None)
-            procs = [ctx.Process(target=render_worker, args=(str(scenes_dir), resolution, vfov, tasks, results), daemon=True)
+            procs = [ctx.Process(target=render_worker, args=(str(scenes_dir), resolution, vfov, tasks, results, cond.name), daemon=True)
                      for _ in range(n_workers)]
             for p in procs:
                 p.start()

@@ -27,7 +27,7 @@ class ObservationProvider(Protocol):
 # What a checkpoint records of the features it was trained on; evaluating or continuing it on features
 # that differ in any of these is refused (the agent would read numbers from another network or view).
 FEATURE_RECORD = ("encoder", "encoder_dim", "encoder_weights", "encoder_version", "resolution", "vfov", "renderer_version",
-                  "scene_set")
+                  "scene_set", "condition", "condition_version")
 
 
 def feature_record(obs) -> dict:
@@ -37,7 +37,8 @@ def feature_record(obs) -> dict:
     elif isinstance(obs, LiveObservations):
         from ..sim.render import RENDERER_VERSION
 
-        st = {**obs.encoder.describe(), "resolution": obs.resolution, "vfov": obs.vfov, "renderer_version": RENDERER_VERSION}
+        st = {**obs.encoder.describe(), "resolution": obs.resolution, "vfov": obs.vfov, "renderer_version": RENDERER_VERSION,
+              **obs.condition.describe()}
     else:
         st = getattr(obs, "settings", {}) or {}
     return {k: st[k] for k in FEATURE_RECORD if k in st}
@@ -98,11 +99,17 @@ class LiveObservations:
         scenes_dir: a scene-set folder.
         encoder: a :class:`vlncl.features.encoders.Encoder`.
         resolution, vfov: as for ``render-features`` (use the same values as the store you compare with).
+        condition: an appearance condition (:mod:`vlncl.sim.conditions`); one that sets the field of view replaces ``vfov``.
     """
 
-    def __init__(self, scenes_dir: str | Path, encoder, resolution: int = 128, vfov: float = 60.0, cache_size: int = 4096):
+    def __init__(self, scenes_dir: str | Path, encoder, resolution: int = 128, vfov: float = 60.0, cache_size: int = 4096,
+                 condition: str | None = None):
         import json
 
+        from ..sim.conditions import get_condition
+
+        self.condition = get_condition(condition)
+        vfov = self.condition.vfov if self.condition.vfov is not None else vfov
         self.scenes_dir = Path(scenes_dir)
         self.encoder, self.resolution, self.vfov = encoder, resolution, vfov
         self.dim = encoder.dim
@@ -137,7 +144,8 @@ class LiveObservations:
 
             if self._renderer is not None:
                 self._renderer.close()
-            self._renderer = PanoramaRenderer(self.scenes_dir / scan / "scene.xml", self.resolution, self.vfov)
+            self._renderer = PanoramaRenderer(self.scenes_dir / scan / "scene.xml", self.resolution, self.vfov,
+                                              condition=self.condition.name)
             self._scan = scan
         rgb, _ = self._renderer.render_panorama(pos)
         f = self.encoder.encode(rgb)

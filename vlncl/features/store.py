@@ -26,7 +26,7 @@ from ..io import atomic_write_text, holds_lock, read_json
 
 # Attributes that must match for two sets of features to be mixed or reused.
 SETTINGS_KEYS = ("encoder", "encoder_dim", "encoder_weights", "encoder_version", "resolution", "vfov", "renderer",
-                 "renderer_version", "scene_set", "dtype")
+                 "renderer_version", "scene_set", "condition", "condition_version", "dtype")
 
 # Why a store without a version attribute (made before versions were recorded) is out of date.
 _VERSION_HISTORY = {
@@ -72,7 +72,11 @@ def current_versions(settings: dict) -> dict:
     from ..sim.render import RENDERER_VERSION
     from .encoders import encoder_names, get_encoder_spec
 
+    from ..sim.conditions import CONDITIONS
+
     want = {"renderer_version": RENDERER_VERSION}
+    if settings.get("condition") in CONDITIONS:
+        want["condition_version"] = CONDITIONS[settings["condition"]].version
     if settings.get("encoder") in encoder_names():
         want["encoder_version"] = get_encoder_spec(settings["encoder"]).version
     return want
@@ -96,7 +100,7 @@ def _open(path: Path, what: str = "feature store"):
 # The type every known store attribute must have (a store of one's own may leave any of them out).
 ATTR_TYPES = {"encoder": str, "encoder_dim": int, "encoder_weights": str, "encoder_version": int, "resolution": int,
               "vfov": float, "renderer": str, "renderer_version": int, "scene_set": str, "dtype": str,
-              "complete": bool, "n_viewpoints": int, "shard": str}
+              "complete": bool, "n_viewpoints": int, "shard": str, "condition": str, "condition_version": int}
 
 
 def _scalar(v):
@@ -125,6 +129,9 @@ def _attrs(f, path=None) -> dict:
             raise VlnclError(f"{path or f.filename}: attribute {k!r} is {v!r}, expected "
                              f"{ {bool: 'true or false', int: 'an integer', float: 'a finite number', str: 'a string'}[want]}")
         out[k] = bool(v) if want is bool else int(v) if want is int else float(v) if want is float else v
+    if str(out.get("renderer", "")).startswith("mujoco-"):  # stores from before conditions saw the scene as built
+        out.setdefault("condition", "default")
+        out.setdefault("condition_version", 1)
     if out.get("dtype") is not None:
         try:
             np.dtype(out["dtype"])

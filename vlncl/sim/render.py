@@ -118,19 +118,34 @@ class PanoramaRenderer:
     is bound to the creating thread; use one renderer per process.
     """
 
-    def __init__(self, scene_xml: str | Path, resolution: int = 128, vfov: float = 60.0, depth: bool = False):
+    def __init__(self, scene_xml: str | Path, resolution: int = 128, vfov: float = 60.0, depth: bool = False,
+                 condition: str | None = None):
         backend = select_backend()
         import mujoco
+
+        from .conditions import compile_under, get_condition
 
         self._mj = mujoco
         self._gl = self._con = None
         scene_xml = Path(scene_xml)
+        self.condition = cond = get_condition(condition)
+        vfov = cond.vfov if cond.vfov is not None else vfov
         if not scene_xml.is_file():
             raise VlnclError(f"{scene_xml}: scene.xml not found")
-        try:
-            self.model = mujoco.MjModel.from_xml_path(str(scene_xml))
-        except ValueError as e:  # MuJoCo's parser and compiler errors
-            raise VlnclError(f"{scene_xml}: MuJoCo cannot compile this scene ({_first_line(e)})") from e
+        scene = None
+        if cond.changes_geometry or cond.camera_height is not None:
+            from ..scenes.folder import read_scene
+
+            scene = read_scene(scene_xml.parent)
+        # A camera condition moves the eye along z: from the scene's camera height to its own.
+        self._dz = 0.0 if cond.camera_height is None else cond.camera_height - float(scene.get("camera_height", 1.5))
+        if cond.changes_geometry:
+            self.model = compile_under(scene_xml, cond, scene)
+        else:
+            try:
+                self.model = mujoco.MjModel.from_xml_path(str(scene_xml))
+            except ValueError as e:  # MuJoCo's parser and compiler errors
+                raise VlnclError(f"{scene_xml}: MuJoCo cannot compile this scene ({_first_line(e)})") from e
         gl = self.model.vis.global_
         if resolution > min(gl.offwidth, gl.offheight):
             raise VlnclError(f"resolution {resolution} exceeds the scene's offscreen buffer ({gl.offwidth} px)")
@@ -188,6 +203,7 @@ class PanoramaRenderer:
         fwd, up = camera_axes(heading, elevation)
         for c in self._scn.camera:
             c.pos[:] = position
+            c.pos[2] += self._dz
             c.forward[:] = fwd
             c.up[:] = up
         self._gl.make_current()
@@ -199,9 +215,18 @@ class PanoramaRenderer:
         self._draw("render_view", position, heading, elevation)
         if self.want_depth:
             mj.mjr_readPixels(self._rgb_buf, self._depth_buf, self._rect, self._con)
-            return np.flipud(self._rgb_buf).copy(), self._to_metres(np.flipud(self._depth_buf))
+            return (self._sensor(np.flipud(self._rgb_buf).copy(), position, heading, elevation),
+                    self._to_metres(np.flipud(self._depth_buf)))
         mj.mjr_readPixels(self._rgb_buf, None, self._rect, self._con)
-        return np.flipud(self._rgb_buf).copy(), None
+        return self._sensor(np.flipud(self._rgb_buf).copy(), position, heading, elevation), None
+
+    def _sensor(self, rgb: np.ndarray, position, heading: float, elevation: float) -> np.ndarray:
+        """A sensor condition's effect on one view (deterministic in the position and the view)."""
+        if self.condition.post is None:
+            return rgb
+        from .conditions import view_rng
+
+        return self.condition.post(rgb, view_rng(self.condition, position, round(heading, 4) * 100 + round(elevation, 4)))
 
     def render_segmentation(self, position, heading: float, elevation: float) -> np.ndarray:
         """(H, W) int32 model geom id seen at each pixel of one view (-1: nothing drawn there).

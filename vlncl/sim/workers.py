@@ -40,7 +40,7 @@ def _put(q, item, parent: int) -> None:
             _check(parent)
 
 
-def render_worker(scenes_dir: str, resolution: int, vfov: float, tasks, results) -> None:
+def render_worker(scenes_dir: str, resolution: int, vfov: float, tasks, results, condition: str = "default") -> None:
     """Worker process: render chunks of (scan, viewpoint, position) until it receives None."""
     from ..sim.render import PanoramaRenderer
 
@@ -56,7 +56,7 @@ def render_worker(scenes_dir: str, resolution: int, vfov: float, tasks, results)
                 if scan != current:
                     if renderer is not None:
                         renderer.close()
-                    renderer = PanoramaRenderer(Path(scenes_dir) / scan / "scene.xml", resolution, vfov)
+                    renderer = PanoramaRenderer(Path(scenes_dir) / scan / "scene.xml", resolution, vfov, condition=condition)
                     current = scan
                 rgb, _ = renderer.render_panorama(pos)
                 _put(results, (scan, vp, rgb), parent)
