@@ -308,6 +308,20 @@ CASES = [
                 edit(c.set() / "tiny03" / "scene.json", lambda s: _set_field(s, ["rooms", 0, "polygon"], []))
                 and "rooms[0].polygon")),
     # ------------------------------------------------------------------ a mesh of one's own
+    ("build-scenes/mesh into a procedural set",
+     lambda c: (["build-scenes", "--from-mesh", str(mesh(c, NO_ROOM)), "--scene-id", "m", "--out", str(c.set())],
+                "procedural scene set")),
+    ("build-scenes/mesh over a scene made from another mesh",
+     lambda c: (["build-scenes", "--from-mesh", str(mesh(c, NO_ROOM)), "--scene-id", "m", "--out", "custom"],
+                write(c.tmp / "custom" / "m" / "scene.json" if (c.tmp / "custom" / "m").mkdir(parents=True) is None else "",
+                      json.dumps({"scene_set": "custom", "source_mesh": "other.obj", "transform": {"up": "z", "scale": 1.0}}))
+                and "made from 'other.obj'")),
+    ("build-scenes/mesh in millimetres",
+     lambda c: (["build-scenes", "--from-mesh", str(mesh(c, _box(0, 0, -100, 6000, 4000, 0, 0))), "--scene-id", "m",
+                 "--out", "s"], "m across")),
+    ("build-scenes/mesh with NaN vertices",
+     lambda c: (["build-scenes", "--from-mesh", str(mesh(c, NO_ROOM.replace("v 0 0 -0.1", "v nan 0 -0.1", 1))),
+                 "--scene-id", "m", "--out", "s"], "m.obj")),
     ("build-scenes/mesh not found",
      lambda c: (["build-scenes", "--from-mesh", "nosuch.obj", "--scene-id", "m", "--out", "s"], "nosuch.obj")),
     ("build-scenes/mesh not a mesh",
@@ -537,6 +551,29 @@ CASES = [
                 "not an output of show-scene")),
     ("dataset-stats/--out a file it did not write",
      lambda c: (["dataset-stats", str(c.data), "--out", str(write(c.tmp / "s.txt", "mine"))], "not an output of dataset-stats")),
+    ("run-continual/log a symbolic link",
+     lambda c: (["run-continual", "--base", str(c.base), "--iterations", "1", *c.agent_args(),
+                 "--out", str(run_dir(c, lambda d: (d / "log.jsonl").symlink_to(write(c.tmp / "mine.txt", "l1\nl2\n"))))],
+                "symbolic link")),
+    ("run-continual/log a folder",
+     lambda c: (["run-continual", "--base", str(c.base), "--iterations", "1", *c.agent_args(),
+                 "--out", str(run_dir(c, lambda d: (d / "log.jsonl").mkdir()))], "not a regular file")),
+    ("train-base/a foreign log beside the checkpoint",
+     lambda c: (["train-base", "--out", str(c.tmp / "b" / "model.pt"), *c.agent_args()],
+                write(c.tmp / "b" / "model.jsonl" if (c.tmp / "b").mkdir() is None else "", "my notes\n") and "line 1")),
+    ("train-base/log a folder",
+     lambda c: (["train-base", "--out", str(c.tmp / "b" / "model.pt"), *c.agent_args()],
+                (c.tmp / "b" / "model.jsonl").mkdir(parents=True) or "not a regular file")),
+    ("evaluate/--out ends with a slash",
+     lambda c: (["evaluate", "--checkpoint", "random", "--out", "e.json/", *c.agent_args()], "ends with '/'")),
+    ("make-episodes/--out name too long",
+     lambda c: (["make-episodes", "--scenes", str(c.tiny_dir), "--out", "a" * 250, "-q"], "bytes long")),
+    ("dataset-stats/negative distance",
+     lambda c: (["dataset-stats", str(c.episodes())],
+                edit(c.episodes() / "R2R_train.json", lambda e: _set_field(e, [0, "distance"], -5)) and "'distance'")),
+    ("make-episodes/connectivity pose beyond 10 km",
+     lambda c: (["make-episodes", "--scenes", str(c.set()), "--out", "eps", "-q"],
+                edit(c.set() / "tiny00" / "connectivity.json", lambda e: _set_field(e, [0, "pose", 3], 1e12)) and "10 km")),
     ("run-continual/--out a file",
      lambda c: (["run-continual", "--base", str(c.base), "--iterations", "1", "--out", str(garbage(c.tmp / "run")),
                  *c.agent_args()], "run")),
@@ -619,3 +656,19 @@ def test_check_scenes_reports_a_damaged_connectivity_file(tmp_path, capsys, tiny
     cap = capsys.readouterr()
     assert "Traceback" not in cap.err
     assert "no viewpoint is included" in cap.out and "'height'" in cap.out and "3/5" in cap.out, cap.out
+
+
+def test_an_unknown_gl_backend_is_one_error(tmp_path, capsys, monkeypatch, tiny_dir):
+    monkeypatch.setenv("MUJOCO_GL", "nosuch")
+    rc = main(["render-panorama", "--scenes", str(tiny_dir), "--scene", "tiny00", "--out", str(tmp_path / "p.png")])
+    err = capsys.readouterr().err
+    assert rc == 2 and "MUJOCO_GL='nosuch': expected egl, osmesa" in err and "Traceback" not in err
+    assert not (tmp_path / "p.png").exists()
+
+
+def test_a_scans_listing_with_a_byte_order_mark(tmp_path):
+    from vlncl.scenes.folder import read_id_list
+
+    p = tmp_path / "scans.txt"
+    p.write_bytes("\ufeff17DRP5sb8fy\nPm6F8kyY3z2\n".encode("utf-8"))
+    assert read_id_list(p, "scan id") == ["17DRP5sb8fy", "Pm6F8kyY3z2"]

@@ -106,7 +106,12 @@ def test_runs_sharing_a_base_merge_their_cached_scores(tmp_path):
     ck.write_bytes(b"weights")
     a, b = EvalCache(ck), EvalCache(ck)  # both loaded the (empty) cache before either wrote
     eps = [{"path_id": 1}]
-    a.put("domain:x", eps, {"sr": 1.0})
-    b.put("domain:y", eps, {"sr": 2.0})
+    x = {"sr": 10.0, "osr": 20.0, "spl": 9.0, "ne": 3.0, "ndtw": 40.0, "tl": 8.0}
+    y = {**x, "sr": 30.0}
+    a.put("domain:x", eps, x)
+    b.put("domain:y", eps, y)
     c = EvalCache(ck)
-    assert c.get("domain:x", eps) == {"sr": 1.0} and c.get("domain:y", eps) == {"sr": 2.0}
+    assert c.get("domain:x", eps) == x and c.get("domain:y", eps) == y
+    # a damaged entry is recomputed, not trusted
+    c.data[next(k for k in c.data if "domain:x" in k)] = {**x, "sr": 500.0}
+    assert c.get("domain:x", eps) is None

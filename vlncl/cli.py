@@ -277,6 +277,9 @@ def cmd_train_base(a: argparse.Namespace) -> int:
     check_settings(a.preset, sets, a.frame)  # a bad --set fails before anything is built
     device = _compute(a)
     out = check_out_file(a.out) if a.out else base_checkpoint_path(a.workdir, a.preset, a.seed, a.blind)
+    from .agent.trainer import read_log
+
+    read_log(out.with_suffix(".jsonl"))  # a foreign log beside the checkpoint is refused before anything is written
     inp = rank0_first(lambda: prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed,
                                       progress=not a.quiet, need_features=a.observations == "store"), device)
     r = train_base(inp, a.preset, out, seed=a.seed, blind=a.blind, iterations=a.iterations,

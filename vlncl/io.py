@@ -18,6 +18,7 @@ from .errors import VlnclError
 
 
 MAX_ID = 128  # ids become parts of file names (plots, stores), which are at most 255 bytes
+MAX_NAME = 200  # bytes of an output's own name: '.<name>.<random>.tmp' and '.<name>.lock' must fit in 255
 
 
 def check_id(value, what: str, source: str) -> str:
@@ -69,7 +70,12 @@ def _blocking_file(p: Path) -> Path | None:
 
 def check_out_file(path: str | os.PathLike, flag: str = "--out") -> Path:
     """Refuse, before any work, an output file path that is a folder or lies under a file."""
+    if str(path).endswith(("/", os.sep)):
+        raise VlnclError(f"{path}: ends with '/'; {flag} wants a file path")
     p = Path(path)
+    if len(p.name.encode()) > MAX_NAME:
+        raise VlnclError(f"{p}: the name is {len(p.name.encode())} bytes long; {flag} takes at most {MAX_NAME} "
+                         "(its temporary and lock files add to it, and a file name holds 255)")
     if p.is_dir():
         raise VlnclError(f"{p}: is a folder; {flag} wants a file path")
     if p.is_symlink() and not p.exists():
@@ -85,12 +91,37 @@ def check_out_file(path: str | os.PathLike, flag: str = "--out") -> Path:
 def check_out_dir(path: str | os.PathLike, flag: str = "--out") -> Path:
     """Refuse, before any work, an output folder that is a file or lies under a file."""
     p = Path(path)
+    if len(p.name.encode()) > MAX_NAME:
+        raise VlnclError(f"{p}: the name is {len(p.name.encode())} bytes long; {flag} takes at most {MAX_NAME} "
+                         "(its temporary and lock files add to it, and a file name holds 255)")
     if p.exists() and not p.is_dir():
         raise VlnclError(f"{p}: is a file; {flag} wants a folder")
     blocker = _blocking_file(p)
     if blocker is not None:
         raise VlnclError(f"{p}: cannot be made: {blocker} is a file, not a folder ({flag})")
     return p
+
+
+def check_plain_file(path: str | os.PathLike, what: str) -> Path:
+    """A file a command reads back and rewrites (a log, a state): if it exists, a regular file, not a link or folder."""
+    p = Path(path)
+    if p.is_symlink():
+        raise VlnclError(f"{p}: the {what} is a symbolic link; refusing to write through it (remove the link)")
+    if p.exists() and not p.is_file():
+        raise VlnclError(f"{p}: the {what} is not a regular file (a folder?); remove it or choose another output")
+    return p
+
+
+def read_lines(path: str | os.PathLike, what: str) -> list[str]:
+    """The lines of a text file vlncl wrote (a JSONL log); unreadable bytes are one error naming it."""
+    p = check_plain_file(path, what)
+    if not p.is_file():
+        return []
+    try:
+        return p.read_bytes().decode("utf-8").splitlines()
+    except UnicodeDecodeError as e:
+        raise VlnclError(f"{p}: the {what} is not UTF-8 text ({e.reason} at byte {e.start}); it is not vlncl's, "
+                         "or damaged: move it aside") from None
 
 
 def is_png(p: Path) -> bool:

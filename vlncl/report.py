@@ -23,8 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from .errors import VlnclError
-from .io import (NUMBER, Map, Opt, Vec, atomic_write_json, atomic_write_text, check_id, check_out_dir, check_shape,
-                 holds_lock, read_json)
+from .continual.protocol import check_results
+from .io import atomic_write_json, atomic_write_text, check_out_dir, holds_lock, read_json
 
 SPLIT_ORDER = ("train_seen", "val_seen", "val_unseen")
 
@@ -48,40 +48,11 @@ def find_results(paths: list[str | Path]) -> list[Path]:
     return out
 
 
-REQUIRED = ("method", "split", "seed", "domains", "sr_matrix", "osr_matrix", "metrics", "test_unseen")
-_SCORE = Opt(NUMBER)  # a metric is null where it is undefined (ST of a one-domain stream)
-RESULTS_SHAPE = {
-    "method": str, "split": str, "seed": int, "domains": [str], "sr_matrix": [Vec()], "osr_matrix": [Vec()],
-    "metrics": {**{k: _SCORE for k in ("st", "ut", "bwt", "fwt", "forgetting", "acc")},
-                "max_min": Map(_SCORE)},
-    "test_unseen": {"before": Opt(Map(_SCORE)), "after": Opt(Map(_SCORE))},
-    "fingerprint?": Opt(dict), "config?": Opt(dict),
-}
-
-
 def load_results(paths: list[str | Path]) -> list[dict]:
     res = []
     for f in find_results(paths):
         r = read_json(f, "results file")
-        missing = [k for k in REQUIRED if not isinstance(r, dict) or k not in r]
-        if missing:
-            raise VlnclError(f"{f}: not a run-continual results file (missing {', '.join(missing)})")
-        check_id(r["split"], "split (field 'split')", str(f))  # it becomes part of plot file names
-        check_id(r["method"], "method (field 'method')", str(f))  # and of heatmap names
-        check_shape(r, RESULTS_SHAPE, str(f))
-        T = len(r["domains"])
-        if len(set(r["domains"])) != T:
-            raise VlnclError(f"{f}: field 'domains': a domain is listed twice")
-        if not 0 <= r["seed"] < 2**63:
-            raise VlnclError(f"{f}: field 'seed': expected a seed in [0, 2^63), got {r['seed']}")
-        for k in ("sr_matrix", "osr_matrix"):
-            bad = [v for row in r[k] for v in row if not 0 <= v <= 100]
-            if bad:
-                raise VlnclError(f"{f}: field {k!r}: a success rate is a percentage in [0, 100], got {bad[0]:g}")
-            if T < 1 or len(r[k]) != T + 1 or any(len(row) != T for row in r[k]):
-                raise VlnclError(f"{f}: field {k!r}: expected {T + 1} rows of {T} scores (the base agent, then one row "
-                                 f"per domain learned, for the {T} domains), got "
-                                 f"{len(r[k])} row(s) of {sorted({len(row) for row in r[k]})}")
+        check_results(r, f)
         r["_path"] = str(f)
         res.append(r)
     return res

@@ -57,6 +57,8 @@ def test_resume_gives_the_same_weights(setup, tmp_path):
     part = tmp_path / "part.pt"
     train(mcfg, _cfg(), env, tok, eps, part, progress=False, stop_after=3)
     assert load_checkpoint(part)["step"] == 3
+    with open(tmp_path / "part.jsonl", "a") as f:  # as if killed after iteration 4 was logged, before its checkpoint
+        f.write(json.dumps({"iter": 4, "loss": 1.0}) + "\n")
     resumed = train(mcfg, _cfg(), env, tok, eps, part, progress=False)["model"]
     for (k, a), (_, b) in zip(full.state_dict().items(), resumed.state_dict().items()):
         assert torch.equal(a, b), k

@@ -136,6 +136,10 @@ def input_identity(inp: Inputs, episode_files: tuple[str, ...] = ("R2R_train.jso
     if inp.features.is_file():
         st = read_settings(inp.features)
         feats = {k: str(st[k]) for k in (*SETTINGS_KEYS, "n_viewpoints") if k in st}
+        if (feats.get("condition"), feats.get("condition_version")) == ("default", "1"):
+            # the scene as built: recorded as before conditions existed, so older runs still match
+            feats.pop("condition")
+            feats.pop("condition_version")
     else:  # live observations
         feats = {"encoder": inp.encoder, "resolution": str(inp.resolution), "vfov": str(inp.vfov)}
     return {"scenes": _sha(inp.scenes / "scene_set.json", inp.scenes / "scenes.txt"), "features": feats,
@@ -236,6 +240,9 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
         from .trainer import load_checkpoint
 
         load_checkpoint(out, mcfg)
+    from .trainer import read_log
+
+    read_log(out.with_suffix(".jsonl"))  # a foreign log beside it is refused before anything is written
     out.parent.mkdir(parents=True, exist_ok=True)
     import os
 
@@ -263,12 +270,21 @@ def check_same_inputs(ckpt: str | Path, inp: Inputs) -> None:
     cfg = Path(ckpt).parent / "config.json"
     if not (Path(ckpt).is_file() and cfg.is_file()):
         return
-    saved = read_json(cfg, "run config", {"inputs?": Map(str), "identity?": dict})
+    saved = read_json(cfg, "run config", {"inputs?": Map(str), "identity?": {"scenes": str, "features": Map(str),
+                                                                            "data": str}})
     old = saved.get("inputs", {})
     if "identity" in saved:  # compared by content: a moved or copied work folder is still the same inputs
         ident = input_identity(inp)
-        diff = [f"{k}: {old.get(k, '?')} (now {getattr(inp, k)})" for k in ("scenes", "features", "data")
-                if saved["identity"].get(k) != ident[k]]
+        was = saved["identity"]
+        if (was["features"].get("condition"), was["features"].get("condition_version")) == ("default", "1"):
+            was = {**was, "features": {k: v for k, v in was["features"].items() if not k.startswith("condition")}}
+        what = {"scenes": "the scene set's listing differs",
+                "data": "the episode files or the vocabulary differ",
+                "features": "; ".join(f"{k} {was['features'].get(k)!r} -> {ident['features'].get(k)!r}"
+                                      for k in sorted(set(was["features"]) | set(ident["features"]))
+                                      if was["features"].get(k) != ident["features"].get(k))}
+        diff = [f"{k}: {old.get(k, '?')} (now {getattr(inp, k)}: {what[k]})" for k in ("scenes", "features", "data")
+                if was.get(k) != ident[k]]
     else:  # a config.json from before identities: by path
         now = resolved(inp)
         diff = [f"{k}: {old[k]} (now {now[k]})" for k in ("scenes", "features", "data")

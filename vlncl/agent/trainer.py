@@ -164,6 +164,24 @@ def load_navigator(path, state: dict, device: str = "cpu") -> Navigator:
     return nav.to(device)
 
 
+def read_log(path: Path) -> list[dict]:
+    """A train-base log (JSONL, one record per iteration), checked to be one: a foreign file beside a checkpoint is
+    refused rather than appended to."""
+    from ..io import read_lines
+
+    recs = []
+    for n, line in enumerate(read_lines(path, "training log"), 1):
+        try:
+            r = json.loads(line)
+        except json.JSONDecodeError:
+            r = None
+        if not (isinstance(r, dict) and isinstance(r.get("iter"), int) and not isinstance(r.get("iter"), bool)):
+            raise VlnclError(f"{path} line {n}: not a train-base log record (a JSON object with 'iter'); this file is "
+                             "not vlncl's: move it aside or choose another --out")
+        recs.append(r)
+    return recs
+
+
 def _where(obs) -> str:
     """How to name an observation provider's features in a message."""
     store = getattr(obs, "store", None)
@@ -310,6 +328,11 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
     log_path = log_path or out.with_suffix(".jsonl")
     from tqdm import tqdm
 
+    if rank == 0:  # the log keeps what the checkpoint holds: lines after its step (a kill after them) are dropped
+        from ..io import atomic_write_text
+
+        kept = [r for r in read_log(log_path) if r["iter"] <= start]
+        atomic_write_text(log_path, "".join(json.dumps(r) + "\n" for r in kept))
     bar = tqdm(total=cfg.iterations, initial=start, desc="train-base", disable=not progress or rank != 0)
     last_eval: dict = {}
     it, done_now = start, 0

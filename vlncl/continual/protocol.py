@@ -32,7 +32,7 @@ import numpy as np
 import torch
 
 from ..errors import VlnclError
-from ..io import atomic_write_bytes, atomic_write_json, holds_lock, locked, read_json
+from ..io import atomic_write_bytes, atomic_write_json, atomic_write_text, holds_lock, locked, read_json, read_lines
 from .base import LATER_FIELDS, Context, ContinualConfig, get_strategy
 
 log = logging.getLogger(__name__)
@@ -55,19 +55,77 @@ def _ids_key(episodes: list[dict]) -> str:
     return hashlib.md5(json.dumps(sorted(str(e["path_id"]) for e in episodes)).encode()).hexdigest()[:16]
 
 
+REQUIRED = ("method", "split", "seed", "domains", "sr_matrix", "osr_matrix", "metrics", "test_unseen")
+
+
+def check_results(r, f) -> dict:
+    """A ``results.json`` as this protocol writes it, checked field by field (``vlncl report`` reads it the same way)."""
+    from ..io import NUMBER, Map, Opt, Vec, check_id, check_shape
+
+    score = Opt(NUMBER)  # a metric is null where it is undefined (ST of a one-domain stream)
+    shape = {
+        "method": str, "split": str, "seed": int, "domains": [str], "sr_matrix": [Vec()], "osr_matrix": [Vec()],
+        "metrics": {**{k: score for k in ("st", "ut", "bwt", "fwt", "forgetting", "acc")}, "max_min": Map(score)},
+        "test_unseen": {"before": Opt(Map(score)), "after": Opt(Map(score))},
+        "fingerprint?": Opt(dict), "config?": Opt(dict),
+    }
+    missing = [k for k in REQUIRED if not isinstance(r, dict) or k not in r]
+    if missing:
+        raise VlnclError(f"{f}: not a run-continual results file (missing {', '.join(missing)})")
+    check_id(r["split"], "split (field 'split')", str(f))  # it becomes part of plot file names
+    check_id(r["method"], "method (field 'method')", str(f))  # and of heatmap names
+    check_shape(r, shape, str(f))
+    T = len(r["domains"])
+    if len(set(r["domains"])) != T:
+        raise VlnclError(f"{f}: field 'domains': a domain is listed twice")
+    if not 0 <= r["seed"] < 2**63:
+        raise VlnclError(f"{f}: field 'seed': expected a seed in [0, 2^63), got {r['seed']}")
+    for k in ("sr_matrix", "osr_matrix"):
+        bad = [v for row in r[k] for v in row if not 0 <= v <= 100]
+        if bad:
+            raise VlnclError(f"{f}: field {k!r}: a success rate is a percentage in [0, 100], got {bad[0]:g}")
+        if T < 1 or len(r[k]) != T + 1 or any(len(row) != T for row in r[k]):
+            raise VlnclError(f"{f}: field {k!r}: expected {T + 1} rows of {T} scores (the base agent, then one row "
+                             f"per domain learned, for the {T} domains), got "
+                             f"{len(r[k])} row(s) of {sorted({len(row) for row in r[k]})}")
+    return r
+
+
+def _valid_scores(v) -> bool:
+    """Whether ``v`` is an evaluation's summary as ``evaluate`` makes it (finite numbers; rates in [0, 100])."""
+    import math
+
+    if not isinstance(v, dict) or not all(k in v for k in MATRIX_METRICS):
+        return False
+    for k, x in v.items():
+        if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
+            return False
+        if k in ("sr", "osr", "spl", "ndtw", "sdtw", "cls") and not 0 <= x <= 100:
+            return False
+        if k in ("ne", "tl") and x < 0:
+            return False
+    return True
+
+
 class EvalCache:
     """Scores of the base checkpoint, shared by every run that starts from it (a JSON file beside it)."""
 
     def __init__(self, checkpoint: Path):
-        self.path = Path(checkpoint).parent / "eval-cache.json"
+        from ..io import check_plain_file
+
+        self.path = check_plain_file(Path(checkpoint).parent / "eval-cache.json", "evaluation cache")
         self.sha = _sha256(Path(checkpoint))
         try:
             self.data = read_json(self.path, "evaluation cache") if self.path.is_file() else {}
         except VlnclError:
             self.data = {}  # a damaged cache is only a cache
+        if not isinstance(self.data, dict):
+            self.data = {}
 
     def get(self, what: str, episodes: list[dict]):
-        return self.data.get(f"{self.sha}|{what}|{_ids_key(episodes)}")
+        """A cached score, or None: an entry that is not a full set of finite scores is recomputed, not trusted."""
+        v = self.data.get(f"{self.sha}|{what}|{_ids_key(episodes)}")
+        return v if _valid_scores(v) else None
 
     def put(self, what: str, episodes: list[dict], value) -> None:
         """Add one score; runs sharing the base checkpoint merge theirs under a lock, so none is lost."""
@@ -234,12 +292,35 @@ def _load_state(path: Path) -> dict:
             got = "missing" if k not in st else type(st[k]).__name__
             raise VlnclError(f"{path}: field {k!r} is {got}, expected {want.__name__} (not a run-continual state, or "
                              "a damaged one); delete it to start over")
-    for k in ("fingerprint", "rows", "timing", "test_before"):
+    for k, want in (("fingerprint", dict), ("rows", list), ("timing", dict), ("test_before", (dict, type(None)))):
         try:
-            json.loads(st[k])
+            v = json.loads(st[k])
         except json.JSONDecodeError:
             raise VlnclError(f"{path}: field {k!r} is not valid JSON (a damaged run state); delete it to start over") from None
+        if not isinstance(v, want):
+            raise VlnclError(f"{path}: field {k!r} holds {type(v).__name__} (a damaged run state); delete it to start over")
     return st
+
+
+def _check_progress(path: Path, run: Run, rows, done: int, timing, test_before, log_lines: int) -> None:
+    """A state's progress must fit the run it belongs to (its fingerprint matched; these are what it carries)."""
+    T = len(run.domains)
+
+    def bad(what: str):
+        raise VlnclError(f"{path}: {what} (a damaged run state); delete it to start over")
+
+    if not 0 <= done < T:
+        bad(f"field 'done' is {done}, expected 0 to {T - 1} domains learned")
+    if not isinstance(rows, list) or len(rows) != done + 1:
+        bad(f"field 'rows' holds {len(rows) if isinstance(rows, list) else type(rows).__name__} rows, expected {done + 1}")
+    if not all(isinstance(row, list) and len(row) == T and all(_valid_scores(m) for m in row) for row in rows):
+        bad(f"field 'rows': expected rows of {T} evaluations of finite scores")
+    if not (isinstance(timing, dict) and all(isinstance(v, (int, float)) and v >= 0 for v in timing.values())):
+        bad("field 'timing': expected an object of seconds")
+    if not (test_before is None and not run.test) and not _valid_scores(test_before):
+        bad("field 'test_before': expected the base agent's test_unseen scores")
+    if not 0 <= log_lines <= done * run.cfg.iterations:
+        bad(f"field 'log_lines' is {log_lines}, expected 0 to {done * run.cfg.iterations}")
 
 
 def _split_state(sd: dict) -> dict:
@@ -272,15 +353,19 @@ def run_continual(run: Run, out: str | Path, progress: bool = True, stop_after: 
     """
     from ..io import refuse_foreign
 
+    from ..io import check_plain_file
+
     out = Path(out)
     refuse_foreign(out, "run-continual", is_run_entry)
-    out.mkdir(parents=True, exist_ok=True)
     res_path, state_path, log_path = out / "results.json", out / "state.pt", out / "log.jsonl"
+    for p, what in ((res_path, "results file"), (state_path, "run state"), (log_path, "run log")):
+        check_plain_file(p, what)
+    out.mkdir(parents=True, exist_ok=True)
     fp = run.fingerprint()
     if res_path.is_file() or res_path.is_dir():
         old = read_json(res_path, "results file", {"fingerprint": dict})
         if run.same_run(old["fingerprint"]):
-            return old
+            return check_results(old, res_path)
         raise VlnclError(f"{res_path}: a finished run with other settings ({_fp_diff(old.get('fingerprint', {}), fp)}); "
                          f"choose another --out")
     T = len(run.domains)
@@ -298,8 +383,9 @@ def run_continual(run: Run, out: str | Path, progress: bool = True, stop_after: 
         run.strategy.load_state_dict(_join_state(st["strategy"]))
         rows, done, timing = json.loads(st["rows"]), int(st["done"]), json.loads(st["timing"])
         test_before = json.loads(st["test_before"])
-        lines = log_path.read_text().splitlines()[: st["log_lines"]] if log_path.is_file() else []
-        log_path.write_text("".join(line + "\n" for line in lines))
+        _check_progress(state_path, run, rows, done, timing, test_before, st["log_lines"])
+        lines = read_lines(log_path, "run log")[: st["log_lines"]]
+        atomic_write_text(log_path, "".join(line + "\n" for line in lines))
         log_lines = len(lines)
     else:
         t = time.perf_counter()

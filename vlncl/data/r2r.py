@@ -61,6 +61,8 @@ def load_episodes(path: str | Path, graphs: Graphs, allow_empty: bool = False) -
             if f not in ep:
                 raise VlnclError(f"{where}: missing field '{f}'")
         check_shape(ep, EPISODE_SHAPE, where)
+        if ep.get("distance", 0) < 0:
+            raise VlnclError(f"{where}: field 'distance' is {ep['distance']}, expected metres (at least 0)")
         if str(ep["path_id"]) in seen:  # instr_id = path_id_k must name one instruction
             raise VlnclError(f"{where}: path_id appears twice (also episode {seen[str(ep['path_id'])]})")
         seen[str(ep["path_id"])] = k

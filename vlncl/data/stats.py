@@ -23,6 +23,10 @@ def dataset_stats(data_dir: str | Path) -> dict:
         if not p.is_file():
             raise VlnclError(f"{p}: missing (is {data_dir} made by 'vlncl make-episodes'?)")
         eps = read_json(p, "episode file", [{**EPISODE_SHAPE, "distance": NUMBER}])
+        for k, e in enumerate(eps):
+            if e["distance"] < 0:
+                raise VlnclError(f"{p}: episode path_id={e['path_id']}: field 'distance' is {e['distance']}, "
+                                 "expected metres (at least 0)")
         words = [split_words(t) for e in eps for t in e["instructions"]]
         n_words = [len(t.split()) for e in eps for t in e["instructions"]]
         unk = sum(w not in tok.index for ws in words for w in ws)

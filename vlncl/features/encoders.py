@@ -281,7 +281,14 @@ class Encoder:
         opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
         if threads:
             opts.intra_op_num_threads = threads
-        return ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
+        try:
+            return ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
+        except Exception:  # a damaged cache entry (truncated by a kill, or overwritten): export it again
+            import logging
+
+            logging.getLogger(__name__).warning("%s: not a loadable ONNX model; exporting it again", path)
+            self._export(path)
+            return ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
 
     def _export(self, path: Path) -> None:
         import io

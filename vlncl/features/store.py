@@ -53,12 +53,20 @@ def key(scan: str, viewpoint: str) -> str:
 
 
 def _diff(a: dict, b: dict) -> list[str]:
+    a, b = _with_condition(a), _with_condition(b)
     out = []
     for k in SETTINGS_KEYS:
         if k in b and str(a.get(k)) != str(b.get(k)):
             why = f" ({_VERSION_HISTORY[k]})" if k in _VERSION_HISTORY and a.get(k) is None else ""
             out.append(f"{k}: store has {a.get(k)!r}, asked for {b.get(k)!r}{why}")
     return out
+
+
+def _with_condition(s: dict) -> dict:
+    """Settings of vlncl's renderer from before conditions existed saw the scene as built (default, version 1)."""
+    if str(s.get("renderer", "")).startswith("mujoco-") and "condition" not in s:
+        return {**s, "condition": "default", "condition_version": 1}
+    return s
 
 
 def current_versions(settings: dict) -> dict:

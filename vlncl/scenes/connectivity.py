@@ -71,6 +71,8 @@ def validate_entries(entries, source: str) -> None:
         if not (isinstance(pose, list) and len(pose) == 16 and all(
                 isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in pose)):
             raise VlnclError(f"{where}: field 'pose' must be a list of 16 finite numbers")
+        if any(abs(pose[i]) > 1e4 for i in (3, 7, 11)):
+            raise VlnclError(f"{where}: field 'pose': position {[pose[3], pose[7], pose[11]]} is beyond 10 km")
         if not isinstance(e["included"], bool):
             raise VlnclError(f"{where}: field 'included' must be true or false, got {e['included']!r}")
         h = e.get("height", 1.5)

@@ -23,7 +23,7 @@ def check_scene_id(scene_id: str, source: str = "") -> str:
 def read_id_list(p: Path, what: str) -> list[str]:
     """The ids of a listing file, one a line (``scenes.txt``, ``scans.txt``), each checked by :func:`vlncl.io.check_id`."""
     try:
-        text = p.read_text(encoding="utf-8")
+        text = p.read_text(encoding="utf-8-sig")  # a byte-order mark is not part of the first id
     except UnicodeDecodeError as e:
         raise VlnclError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
     out: dict[str, int] = {}

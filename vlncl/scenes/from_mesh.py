@@ -25,6 +25,7 @@ from .mjcf import GROUP_FLOOR, GROUP_STRUCTURE, MjGeom, MjMaterial, compile_with
 UP_NORMAL = 0.9  # a triangle is floor-like if its normal's z exceeds this
 LEVEL_BIN = 0.05  # metres; floor heights are grouped in bins of this size
 MIN_FLOOR_AREA = 1.0  # m^2 of walkable floor needed at least
+MAX_SIZE = 500.0  # metres: a building bigger than this is a mesh in other units (the viewpoint search is quadratic in area)
 
 
 def load_user_mesh(path: str | Path, up: str = "z", scale: float = 1.0):
@@ -44,12 +45,19 @@ def load_user_mesh(path: str | Path, up: str = "z", scale: float = 1.0):
         raise VlnclError(f"{path}: trimesh cannot read this mesh ({type(e).__name__}: {e})") from None
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
         raise VlnclError(f"{path}: no triangles found (expected a triangle mesh in OBJ, GLB, PLY, STL or OFF)")
-    mesh = trimesh.Trimesh(np.asarray(mesh.vertices, float), np.asarray(mesh.faces), process=True)
+    v = np.asarray(mesh.vertices, float)
+    if not np.isfinite(v).all():
+        raise VlnclError(f"{path}: {int((~np.isfinite(v)).any(axis=1).sum())} vertices are NaN or infinite")
+    mesh = trimesh.Trimesh(v, np.asarray(mesh.faces), process=True)
     mesh.update_faces(mesh.nondegenerate_faces())
     if up == "y":
         mesh.apply_transform(trimesh.transformations.rotation_matrix(np.pi / 2, [1, 0, 0]))
     if scale != 1.0:
         mesh.apply_scale(scale)
+    size = float(np.max(mesh.bounds[1] - mesh.bounds[0]))
+    if size > MAX_SIZE:
+        raise VlnclError(f"{path}: the mesh is {size:.3g} m across after --scale {scale:g} (at most {MAX_SIZE:g} m); "
+                         "is it in millimetres or centimetres? give --scale 0.001 or 0.01")
     return mesh
 
 
@@ -92,6 +100,7 @@ def build_from_mesh(mesh_file: str | Path, scene_id: str, out: str | Path, up: s
     """Turn a user mesh into a scene folder ``out/scene_id``; returns that folder."""
     check_scene_id(scene_id)
     out = Path(out)
+    _check_custom_folder(out, scene_id, Path(mesh_file), up, scale)
     mesh = load_user_mesh(mesh_file, up, scale)
     floor_z, floor_mask = find_floor(mesh, str(mesh_file))
     regions = [r for r in _floor_regions(mesh, floor_mask) if r.area >= 0.25]
@@ -113,7 +122,10 @@ def build_from_mesh(mesh_file: str | Path, scene_id: str, out: str | Path, up: s
         xml = write_mjcf(scene_id, mats, geoms, center, round(float(np.linalg.norm(hi - lo) / 2), 3),
                          [((-0.35, -0.55, -0.76), 0.32), ((0.6, 0.25, -0.76), 0.2), ((0.15, 0.3, 0.94), 0.3)])
         atomic_write_text(tmp / "scene.xml", xml)
-        model, warns = compile_with_warnings(tmp / "scene.xml")
+        try:
+            model, warns = compile_with_warnings(tmp / "scene.xml")
+        except ValueError as e:  # MuJoCo's compiler: degenerate meshes and the like
+            raise VlnclError(f"{mesh_file}: MuJoCo cannot compile the mesh ({str(e).splitlines()[0]})") from e
         if warns:
             raise VlnclError(f"{mesh_file}: MuJoCo warned while compiling the mesh: {'; '.join(warns)}")
         caster = RayCaster(model, floor_z)
@@ -172,6 +184,38 @@ def _region_of(regions, p) -> str:
         if r.buffer(0.05).contains(Point(p[0], p[1])):
             return f"r{k}"
     return "r0"
+
+
+def _check_custom_folder(out: Path, scene_id: str, mesh_file: Path, up: str, scale: float) -> None:
+    """``out`` must be a folder of custom scenes (or new); a scene of that id may only be rebuilt from the same mesh.
+
+    A procedural set (it has ``scene_set.json``) is refused: a scene added to it has no split, and its
+    features and episodes would no longer match it. Anything else in the folder must be a custom scene,
+    ``scenes.txt``, or a staging folder a killed build left.
+    """
+    from ..io import read_json, refuse_foreign
+
+    if (out / "scene_set.json").is_file():
+        raise VlnclError(f"{out}: is a procedural scene set (it has scene_set.json); --from-mesh writes to a folder "
+                         "of custom scenes: choose another --out")
+
+    def own(p: Path) -> bool:
+        if p.name == "scenes.txt" or (p.name.startswith(".") and p.name.endswith((".partial", ".old", ".tmp", ".lock"))):
+            return True
+        try:
+            return p.is_dir() and read_json(p / "scene.json", "scene file").get("scene_set") == "custom"
+        except (VlnclError, AttributeError):
+            return False
+
+    refuse_foreign(out, "build-scenes --from-mesh", own)
+    final = out / scene_id
+    if final.exists():
+        old = read_json(final / "scene.json", "scene file")
+        same = old.get("source_mesh") == mesh_file.name and old.get("transform") == {"up": up, "scale": scale}
+        if not same:
+            raise VlnclError(f"{final}: already holds scene {scene_id!r}, made from {old.get('source_mesh')!r} with "
+                             f"{old.get('transform')}; refusing to replace it with {mesh_file.name!r}: "
+                             "choose another --scene-id (a scene is rebuilt only from the same mesh and transform)")
 
 
 def _add_to_index(out: Path, scene_id: str) -> None:

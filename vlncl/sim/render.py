@@ -76,6 +76,8 @@ def select_backend() -> str:
     """
     chosen = os.environ.get("MUJOCO_GL")
     if chosen:
+        if chosen.lower() not in ("egl", "osmesa", "glfw"):
+            raise VlnclError(f"MUJOCO_GL={chosen!r}: expected egl, osmesa or glfw (or leave it unset to pick one)")
         log.info("rendering with MUJOCO_GL=%s (from the environment)", chosen)
         return chosen
     for name in ("egl", "osmesa"):
