@@ -31,6 +31,42 @@ def test_interrupted_run_resumes_to_the_same_results(cl_inputs, cl_base, cl_cfg,
     assert (part / "log.jsonl").read_text() == (tmp_path / "full" / "log.jsonl").read_text()
 
 
+@pytest.fixture(scope="module")
+def one_domain_done(cl_inputs, cl_base, tmp_path_factory):
+    """A finetune run stopped after its first domain (its state.pt and log.jsonl)."""
+    from vlncl.continual import ContinualConfig
+
+    cfg = ContinualConfig(iterations=2, batch_size=3, replay_size=3, memory_size=6, eval_batch=16)
+    part = tmp_path_factory.mktemp("state") / "part"
+    assert run_continual(Run("finetune", "val_unseen", cl_inputs, cl_base, cfg), part, progress=False, stop_after=1) is None
+    return part
+
+
+@pytest.mark.parametrize("field, value, names", [
+    ("done", 99, "field 'done' is 99"),
+    ("rows", "{}", "field 'rows' holds dict"),
+    ("rows", "[[], []]", "expected rows of"),
+    ("timing", "[1]", "field 'timing' holds list"),
+    ("log_lines", -5, "field 'log_lines' is -5"),
+    ("test_before", "null", "test_before"),
+])
+def test_a_tampered_run_state_is_refused(field, value, names, cl_inputs, cl_base, cl_cfg, one_domain_done, tmp_path):
+    """A state whose fingerprint matches but whose progress cannot be this run's is refused, naming the field."""
+    import shutil
+
+    import torch
+
+    part = tmp_path / "part"
+    shutil.copytree(one_domain_done, part)
+    st = torch.load(part / "state.pt", weights_only=True)
+    st[field] = value
+    torch.save(st, part / "state.pt")
+    log = (part / "log.jsonl").read_bytes()
+    with pytest.raises(VlnclError, match=names):
+        run_continual(Run("finetune", "val_unseen", cl_inputs, cl_base, cl_cfg), part, progress=False)
+    assert (part / "log.jsonl").read_bytes() == log  # refused before the log was touched
+
+
 def test_killed_process_resumes_to_the_same_results(cl_inputs, cl_base, cl_cfg, tmp_path):
     """SIGKILL in the middle of the second domain's training; the same command again ends with the same results."""
     from vlncl.continual import PRESET_CONTINUAL

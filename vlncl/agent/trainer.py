@@ -257,21 +257,28 @@ def rank0_first(build, device: str = "cpu"):
     if world == 1:
         return build()
     init_distributed(device)
-    status = [None]
+    status: list = [None]
+    out, error = None, None
     if rank == 0:
         try:
             out = build()
             status = ["ok"]
         except VlnclError as e:
-            status = [str(e)]
-            torch.distributed.broadcast_object_list(status, src=0)
-            raise
-        torch.distributed.broadcast_object_list(status, src=0)
-        return out
+            status, error = [str(e)], e
     torch.distributed.broadcast_object_list(status, src=0)
     if status[0] != "ok":
-        raise VlnclError(f"rank 0 could not build the inputs: {status[0]}")
-    return build()
+        # torchrun stops the other ranks as soon as one exits, so the other ranks say their line first, and
+        # rank 0 (which says its line through the command's error path) leaves only after them.
+        if rank != 0:
+            import sys
+
+            print(f"vlncl: error: rank {rank}: rank 0 could not build the inputs: {status[0]}", file=sys.stderr, flush=True)
+        torch.distributed.barrier()
+        torch.distributed.destroy_process_group()
+        if rank != 0:
+            raise SystemExit(VlnclError.exit_code)
+        raise error
+    return out if rank == 0 else build()
 
 
 class IterationLoss(torch.nn.Module):
