@@ -321,8 +321,11 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
     if len(tok) != mcfg.vocab_size:
         raise VlnclError(f"{a.checkpoint}: vocabulary of {mcfg.vocab_size} words, but {inp.data}/vocab.txt has {len(tok)}")
     eps = load_episodes(inp.data / f"R2R_{a.split}.json", env.graphs)
-    metrics, traj = evaluate(model, env, Batcher(env, mcfg.feat_dim, device), tok, eps,
-                             blind=state.get("train_config", {}).get("blind", False))
+    try:
+        metrics, traj = evaluate(model, env, Batcher(env, mcfg.feat_dim, device), tok, eps,
+                                 blind=state.get("train_config", {}).get("blind", False))
+    finally:
+        env.obs.close()  # live observations write what they rendered through to the store
     out = Path(a.out)
     write_json(out, {"split": a.split, "checkpoint": str(a.checkpoint), "observations": a.observations, "metrics": metrics,
                      "trajectories": traj})
@@ -429,7 +432,8 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
         load_checkpoint(a.base)  # a bad base checkpoint fails before anything is built
     t0 = time.perf_counter()
     timings: dict[str, str] = {}
-    inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=0, progress=not a.quiet, timings=timings)
+    inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=0, progress=not a.quiet, timings=timings,
+                  need_features=a.observations == "store")
     base = Path(a.base) if a.base else base_checkpoint_path(a.workdir, a.preset)
     if not a.base:
         check_same_inputs(base, inp)
@@ -445,8 +449,11 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
     for m in methods:
         for sd in seeds:
             out = root if single else root / f"{m}-seed{sd}"
-            r = run_continual(Run(m, a.domains, inp, base, cfg, seed=sd, params=params[m], device=device), out,
-                              progress=not a.quiet)
+            run = Run(m, a.domains, inp, base, cfg, seed=sd, params=params[m], device=device, observations=a.observations)
+            try:
+                r = run_continual(run, out, progress=not a.quiet)
+            finally:
+                run.env.obs.close()  # live observations write what they rendered through to the store
             ensure_run_plots(r, out)
             results.append({**r, "_path": str(out / "results.json")})
     timings["continual"] = _took(t)
@@ -634,6 +641,8 @@ def build_parser() -> argparse.ArgumentParser:
     rc.add_argument("--eval-paths", type=count(0), help="held-out paths scored per domain after each domain "
                     "(default 0 = all; a cap keeps the 46-48-domain seen splits affordable on a CPU)")
     rc.add_argument("--set", action="append", metavar="KEY=VALUE", help="a strategy parameter, e.g. --set beta=0.3 (repeatable)")
+    rc.add_argument("--observations", default="store", choices=["store", "live"],
+                    help="features from the store, or rendered when first needed and written through to it (live)")
     _add_input_paths(rc)
     _add_compute(rc)
     _add_common(rc, preset=True)

@@ -95,8 +95,9 @@ def build_env(inp: Inputs, observations: str = "store", max_actions: int = 15):
     if observations == "live":
         from ..features.encoders import Encoder
 
+        # Rendered when first needed, and written through to the store these settings name (a persistent memo).
         obs = LiveObservations(inp.scenes, Encoder(inp.encoder), resolution=inp.resolution, vfov=inp.vfov,
-                               condition=inp.condition)
+                               condition=inp.condition, memo=inp.features)
     else:
         obs = StoreObservations(inp.features, expect={"resolution": inp.resolution, "vfov": inp.vfov, "encoder": inp.encoder,
                                                       "condition": inp.condition})
@@ -124,18 +125,21 @@ def _sha(*paths: Path) -> str:
     return h.hexdigest()[:16]
 
 
-def input_identity(inp: Inputs, episode_files: tuple[str, ...] = ("R2R_train.json",)) -> dict:
+def input_identity(inp: Inputs, episode_files: tuple[str, ...] = ("R2R_train.json",), obs=None) -> dict:
     """What the inputs are, wherever they live: so a work folder can be moved or copied and still be recognised.
 
     scenes: a hash of the set's ``scene_set.json`` and ``scenes.txt``; features: the store's settings
     (encoder, weights hash, versions, resolution, VFOV, scene set, dtype; or the live renderer's);
-    data: a hash of the named episode files and the vocabulary.
+    data: a hash of the named episode files and the vocabulary. With ``obs`` (live observations
+    writing through to a store) the features are the settings that store gets, so a live run and a
+    store run of the same features have the same identity, before and after the memo store exists.
     """
     from ..features.store import SETTINGS_KEYS, read_settings
 
-    if inp.features.is_file():
-        st = read_settings(inp.features)
-        feats = {k: str(st[k]) for k in (*SETTINGS_KEYS, "n_viewpoints") if k in st}
+    memo = getattr(obs, "memo", None)
+    if memo is not None or inp.features.is_file():
+        st = memo.settings if memo is not None else read_settings(inp.features)
+        feats = {k: str(st[k]) for k in SETTINGS_KEYS if k in st}
         if (feats.get("condition"), feats.get("condition_version")) == ("default", "1"):
             # the scene as built: recorded as before conditions existed, so older runs still match
             feats.pop("condition")
@@ -235,7 +239,7 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
     tok.max_length = mcfg.max_text  # instructions are cut to what the model has positions for
     eps = {sp: load_episodes(inp.data / f"R2R_{sp}.json", env.graphs) for sp in ("train", "val_seen", "val_unseen")}
     out = Path(out)
-    check_same_inputs(out, inp)  # resuming another run's checkpoint would mix two datasets
+    check_same_inputs(out, inp, env.obs)  # resuming another run's checkpoint would mix two datasets
     if out.is_file():  # a resumed checkpoint must match the model config before config.json is rewritten
         from .trainer import load_checkpoint
 
@@ -248,10 +252,13 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
 
     if os.environ.get("RANK", "0") == "0":  # under torchrun only rank 0 writes
         write_json(out.parent / "config.json", {"train": json.loads(json.dumps(asdict(tcfg))), "model": asdict(mcfg),
-                                                 "inputs": resolved(inp), "identity": input_identity(inp),
+                                                 "inputs": resolved(inp), "identity": input_identity(inp, obs=env.obs),
                                                  "preset": preset})
-    return train(mcfg, tcfg, env, tok, eps["train"], out, val={"val_seen": eps["val_seen"], "val_unseen": eps["val_unseen"]},
-                 progress=progress, device=device)
+    try:
+        return train(mcfg, tcfg, env, tok, eps["train"], out, val={"val_seen": eps["val_seen"], "val_unseen": eps["val_unseen"]},
+                     progress=progress, device=device)
+    finally:
+        env.obs.close()  # live observations write what they rendered through to the store
 
 
 def base_checkpoint_path(workdir: str | Path, preset: str, seed: int = 0, blind: bool = False) -> Path:
@@ -259,7 +266,7 @@ def base_checkpoint_path(workdir: str | Path, preset: str, seed: int = 0, blind:
     return Path(workdir) / "runs" / f"base-{preset}{'-blind' if blind else ''}-seed{seed}" / "model.pt"
 
 
-def check_same_inputs(ckpt: str | Path, inp: Inputs) -> None:
+def check_same_inputs(ckpt: str | Path, inp: Inputs, obs=None) -> None:
     """Refuse a checkpoint whose ``config.json`` records other scenes, features or episodes than ``inp``.
 
     The default checkpoint path is keyed by preset and seed only, so after the preset's scene set
@@ -274,7 +281,7 @@ def check_same_inputs(ckpt: str | Path, inp: Inputs) -> None:
                                                                             "data": str}})
     old = saved.get("inputs", {})
     if "identity" in saved:  # compared by content: a moved or copied work folder is still the same inputs
-        ident = input_identity(inp)
+        ident = input_identity(inp, obs=obs)
         was = saved["identity"]
         if (was["features"].get("condition"), was["features"].get("condition_version")) == ("default", "1"):
             was = {**was, "features": {k: v for k, v in was["features"].items() if not k.startswith("condition")}}

@@ -143,7 +143,7 @@ class Run:
     """Everything one protocol run needs, loaded and checked up front (bad input fails before any training)."""
 
     def __init__(self, method: str, split: str, inp, base_checkpoint: str | Path, cfg: ContinualConfig,
-                 seed: int = 0, params: dict | None = None, device: str = "cpu"):
+                 seed: int = 0, params: dict | None = None, device: str = "cpu", observations: str = "store"):
         from ..agent.pipeline import build_env, input_identity
         from ..agent.rollout import Batcher, LossWeights
         from ..agent.trainer import check_features, load_checkpoint, load_navigator
@@ -161,7 +161,8 @@ class Run:
         self.model = load_navigator(self.base, state, device)
         self.mcfg = self.model.cfg
         self.max_actions = int(state.get("train_config", {}).get("max_actions", 15))
-        self.env = build_env(inp, "store", self.max_actions)
+        self.observations = observations
+        self.env = build_env(inp, observations, self.max_actions)
         check_features(self.base, state, self.env.obs)
         self.tok = Tokenizer.load(inp.data / "vocab.txt", max_length=self.mcfg.max_text)
         if len(self.tok) != self.mcfg.vocab_size:
@@ -202,7 +203,7 @@ class Run:
         self.strategy = self.strategy_cls(self.ctx, self.params)
         self.cache = EvalCache(self.base)
         # The data and features by content, not path: a moved work folder resumes and reuses its runs.
-        self.identity = input_identity(inp, (f"R2R_{SPLITS[split]}.json", "R2R_test_unseen.json"))
+        self.identity = input_identity(inp, (f"R2R_{SPLITS[split]}.json", "R2R_test_unseen.json"), obs=self.env.obs)
 
     def fingerprint(self) -> dict:
         """What makes two runs the same run (a resumed run must match it)."""
@@ -456,7 +457,8 @@ def build_results(run: Run, rows, test_before: dict, test_after: dict, timing: d
         "metrics": metrics,
         "test_unseen": {"before": test_before, "after": test_after},
         "config": {**asdict(run.cfg), "params": run.strategy.resolved_params(), "base_checkpoint": str(run.base),
-                   "max_actions": run.max_actions, "optimizer": "SGD (per-element learned alpha for lamaml / dual-sr)"},
+                   "max_actions": run.max_actions, "observations": run.observations,
+                   "optimizer": "SGD (per-element learned alpha for lamaml / dual-sr)"},
         "fingerprint": run.fingerprint(),
         "timing": {k: round(v, 2) for k, v in timing.items()},
     }

@@ -61,6 +61,28 @@ def parse_shard(text: str | None) -> tuple[int, int]:
     return i, n
 
 
+def store_settings(encoder, resolution: int, vfov: float, scene_set: str, condition: str | None = None,
+                   dtype: str = "float16") -> dict:
+    """The attributes of a store made by this renderer and ``encoder`` (render-features and live observations alike)."""
+    from ..sim.conditions import get_condition
+    from ..sim.render import RENDERER_VERSION, select_backend
+
+    cond = get_condition(condition)
+    settings = {
+        **encoder.describe(),
+        "resolution": int(resolution),
+        "vfov": float(cond.vfov if cond.vfov is not None else vfov),
+        "renderer": f"mujoco-{select_backend()}",
+        "renderer_version": RENDERER_VERSION,
+        "scene_set": scene_set,
+        **cond.describe(),
+        "dtype": dtype,
+        "layout": "HAMT/DUET: dataset {scan}_{viewpoint} of shape (36, D); views 0-11 down, 12-23 level, 24-35 up",
+    }
+    settings.pop("encoder_backend")  # ONNX Runtime and torch agree (tested); either may extend a store
+    return settings
+
+
 @holds_lock("out", "render-features")
 def render_features(
     scenes_dir: str | Path,
@@ -94,7 +116,6 @@ def render_features(
         A summary: viewpoints rendered now, total, seconds, views/s, and whether the store is complete.
     """
     from ..sim.conditions import get_condition
-    from ..sim.render import RENDERER_VERSION, select_backend
 
     cond = get_condition(condition)
     vfov = cond.vfov if cond.vfov is not None else vfov
@@ -104,19 +125,7 @@ def render_features(
     jobs, scene_set = list_jobs(scenes_dir)
     si, sn = parse_shard(shard)
     jobs = [j for k, j in enumerate(jobs) if k % sn == si]
-    renderer = select_backend()
-    settings = {
-        **encoder.describe(),
-        "resolution": int(resolution),
-        "vfov": float(vfov),
-        "renderer": f"mujoco-{renderer}",
-        "renderer_version": RENDERER_VERSION,
-        "scene_set": scene_set,
-        **cond.describe(),
-        "dtype": dtype,
-        "layout": "HAMT/DUET: dataset {scan}_{viewpoint} of shape (36, D); views 0-11 down, 12-23 level, 24-35 up",
-    }
-    settings.pop("encoder_backend")  # ONNX Runtime and torch agree (tested); either may extend a store
+    settings = store_settings(encoder, resolution, vfov, scene_set, cond.name, dtype)
     if sn > 1:
         settings["shard"] = f"{si}/{sn}"
     writer = StoreWriter(out, settings, [key(j.scan, j.viewpoint) for j in jobs])

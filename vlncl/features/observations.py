@@ -100,10 +100,16 @@ class LiveObservations:
         encoder: a :class:`vlncl.features.encoders.Encoder`.
         resolution, vfov: as for ``render-features`` (use the same values as the store you compare with).
         condition: an appearance condition (:mod:`vlncl.sim.conditions`); one that sets the field of view replaces ``vfov``.
+        memo: a feature store path: each viewpoint is looked up there first, and what is rendered is written
+            through to it (as render-features' crash-safe parts, so a kill loses at most the last
+            ``memo_every`` viewpoints); once every viewpoint is in, the parts become the complete store.
+            Features then pass through the store's dtype, so a live run sees exactly what a store run sees.
     """
 
+    memo_every = 16  # viewpoints per part written through to the memo store
+
     def __init__(self, scenes_dir: str | Path, encoder, resolution: int = 128, vfov: float = 60.0, cache_size: int = 4096,
-                 condition: str | None = None):
+                 condition: str | None = None, memo: str | Path | None = None):
         import json
 
         from ..sim.conditions import get_condition
@@ -119,6 +125,8 @@ class LiveObservations:
         self._scan = None
         self._positions: dict[str, dict[str, list[float]]] = {}
         self._json = json
+        self.memo = None if memo is None else _Memo(Path(memo), self)
+        self.rendered = 0  # viewpoints rendered by this provider (the rest came from the memo or the LRU)
 
     def _position(self, scan: str, viewpoint: str):
         if scan not in self._positions:
@@ -138,6 +146,15 @@ class LiveObservations:
         if k in self._cache:
             self._cache.move_to_end(k)
             return self._cache[k]
+        f = self.memo.get(scan, viewpoint) if self.memo is not None else None
+        if f is None:
+            f = self._render(scan, viewpoint)
+        self._cache[k] = f
+        if len(self._cache) > self._cache_size:
+            self._cache.popitem(last=False)
+        return f
+
+    def _render(self, scan: str, viewpoint: str) -> np.ndarray:
         pos = self._position(scan, viewpoint)
         if scan != self._scan:
             from ..sim.render import PanoramaRenderer
@@ -149,12 +166,89 @@ class LiveObservations:
             self._scan = scan
         rgb, _ = self._renderer.render_panorama(pos)
         f = self.encoder.encode(rgb)
-        self._cache[k] = f
-        if len(self._cache) > self._cache_size:
-            self._cache.popitem(last=False)
+        self.rendered += 1
+        if self.memo is not None:
+            f = self.memo.put(scan, viewpoint, f)
+        f.flags.writeable = False
         return f
 
     def close(self) -> None:
+        if self.memo is not None:
+            self.memo.close()
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
+
+
+class _Memo:
+    """The write-through feature store of :class:`LiveObservations` (reads the store and its parts; writes parts)."""
+
+    def __init__(self, path: Path, live: "LiveObservations"):
+        from .extract import list_jobs, store_settings
+        from .store import StoreWriter, key
+
+        jobs, scene_set = list_jobs(live.scenes_dir)
+        self.path = path
+        self.settings = store_settings(live.encoder, live.resolution, live.vfov, scene_set, live.condition.name)
+        self.dtype = np.dtype(self.settings["dtype"])
+        self.writer = StoreWriter(path, self.settings, [key(j.scan, j.viewpoint) for j in jobs])
+        self._files: dict[str, Path] = {}  # key -> the file holding it
+        self._open: dict[Path, object] = {}
+        import h5py
+
+        sources = ([path] if path.is_file() else []) + sorted(self.writer.parts.glob("part-*.h5"))
+        for src in sources:
+            with h5py.File(src, "r") as f:
+                for k in f.keys():
+                    self._files.setdefault(k, src)
+        self.pending: dict[str, np.ndarray] = {}
+
+    def get(self, scan: str, viewpoint: str) -> np.ndarray | None:
+        from .store import check_dataset, key
+
+        k = key(scan, viewpoint)
+        if k in self.pending:
+            return self.pending[k].astype(np.float32)
+        src = self._files.get(k)
+        if src is None:
+            return None
+        if src not in self._open:
+            import h5py
+
+            self._open[src] = h5py.File(src, "r")
+        d = self._open[src][k]
+        check_dataset(src, k, d, int(self.settings["encoder_dim"]))
+        return d[()].astype(np.float32)
+
+    def put(self, scan: str, viewpoint: str, f: np.ndarray) -> np.ndarray:
+        """Keep ``f`` for the store (in its dtype); returns what the store will return for it."""
+        from .store import key
+
+        stored = np.asarray(f, self.dtype)
+        self.pending[key(scan, viewpoint)] = stored
+        if len(self.pending) >= LiveObservations.memo_every:
+            self.flush()
+        return stored.astype(np.float32)
+
+    def flush(self) -> None:
+        if not self.pending:
+            return
+        part = self.writer.write_part(dict(self.pending))
+        for k in self.pending:
+            self._files[k] = part
+        self.pending.clear()
+
+    def close(self) -> None:
+        """Write what is pending; when every viewpoint is in, merge the parts into the complete store."""
+        self.flush()
+        for f in self._open.values():
+            f.close()
+        self._open.clear()
+        if not self.writer.missing():
+            from ..io import locked
+
+            try:
+                with locked(self.path, "live observations (finishing the store)"):
+                    self.writer.finish()
+            except VlnclError:
+                pass  # another process is writing the store; the parts stay for it or a later run

@@ -299,13 +299,17 @@ class StoreWriter:
     def missing(self) -> list[str]:
         return [k for k in self.expected if k not in self.done]
 
-    def write_part(self, feats: dict[str, np.ndarray]) -> None:
-        """Write one batch of viewpoints as a new part file (atomically)."""
+    def write_part(self, feats: dict[str, np.ndarray]) -> Path | None:
+        """Write one batch of viewpoints as a new part file (atomically); returns its path."""
         if not feats:
-            return
+            return None
         h5py = _h5py()
         dtype = np.dtype(self.settings["dtype"])
+        self.parts.mkdir(exist_ok=True)  # a finishing writer may have merged and removed the folder meanwhile
         final = self.parts / f"part-{os.getpid()}-{self._seq:06d}.h5"
+        while final.exists():  # another process of the same pid namespace wrote this sequence number
+            self._seq += 1
+            final = self.parts / f"part-{os.getpid()}-{self._seq:06d}.h5"
         tmp = self.parts / f".{final.name}.tmp"
         with h5py.File(tmp, "w") as f:
             for k, v in feats.items():
@@ -314,6 +318,7 @@ class StoreWriter:
         os.replace(tmp, final)
         self._seq += 1
         self.done |= set(feats)
+        return final
 
     def finish(self) -> Path:
         """Merge the existing store and all parts into the final file; requires every expected key."""
