@@ -183,6 +183,13 @@ def test_checkpoint_records_its_features_and_refuses_others(setup, tmp_path, tin
     assert "vfov: checkpoint 60.0, features 90.0" in err[0] and str(other) in err[0] and str(ck) in err[0]
     assert not out.exists()
     assert main([*args, "--features", str(tiny_store)]) == 0 and out.is_file()  # its own features are taken
+    # An appearance condition is a shift made on purpose: recorded, not refused (nor the field of view it sets).
+    for cond, vfov in (("dim", 60.0), ("wide-fov", 90.0)):
+        shifted = tmp_path / f"{cond}.h5"
+        shutil.copy(tiny_store, shifted)
+        with h5py.File(shifted, "r+") as f:
+            f.attrs["condition"], f.attrs["vfov"] = cond, vfov
+        assert main([*args, "--features", str(shifted), "--out", str(tmp_path / f"{cond}.json")]) == 0, capsys.readouterr().err
 
 
 def test_torchrun_builds_the_inputs_once_from_an_empty_work_folder(tmp_path):

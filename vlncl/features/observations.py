@@ -49,12 +49,22 @@ def check_feature_record(ckpt, recorded: dict | None, obs, where: str) -> None:
 
     ``recorded`` is the checkpoint's record (None: a checkpoint from before records, taken as it is);
     ``where`` names the features in the message (a store path, or ``live rendering``).
+
+    An appearance condition is a shift the benchmark makes on purpose (an agent trained on the scene
+    as built is evaluated, and continues learning, under ``night``): it is recorded, not refused, and
+    neither is the field of view a condition such as ``wide-fov`` sets. Everything else must match.
     """
     if not recorded:
         return
+    from ..sim.conditions import CONDITIONS
+
     now = feature_record(obs)
+    shifts = {"condition", "condition_version"}
+    cond = CONDITIONS.get(str(now.get("condition", "default")))
+    if cond is not None and cond.vfov is not None and _norm(now.get("vfov")) == _norm(cond.vfov):
+        shifts.add("vfov")
     diff = [f"{k}: checkpoint {recorded[k]!r}, features {now[k]!r}" for k in FEATURE_RECORD
-            if k in recorded and k in now and _norm(recorded[k]) != _norm(now[k])]
+            if k not in shifts and k in recorded and k in now and _norm(recorded[k]) != _norm(now[k])]
     if diff:
         raise VlnclError(f"{ckpt}: trained on other features than {where} ({'; '.join(diff)}); "
                          "give the features it was trained on (--features), or retrain")
