@@ -66,6 +66,9 @@ BAD = [
     (["render-features", "--shard", " 0/2"], "--shard"),
     (["run-continual", "--methods", "finetune,finetune"], "named twice"),
     (["run-continual", "--methods", ","], "--methods"),
+    (["train-base", "--condition", "fog"], "unknown condition 'fog'"),
+    (["evaluate", "--checkpoint", "random", "--out", "e.json", "--condition", "fog"], "unknown condition 'fog'"),
+    (["run-continual", "--condition", "fog"], "unknown condition 'fog'"),
     (["nosuch-command"], "invalid choice"),
 ]
 

@@ -65,12 +65,22 @@ def _compute(a: argparse.Namespace) -> str:
     return str(d)
 
 
-def _add_condition(p: argparse.ArgumentParser) -> None:
+def _add_condition(p: argparse.ArgumentParser, default: str | None = "default") -> None:
     from .sim.conditions import CONDITIONS
 
-    p.add_argument("--condition", default="default", metavar="NAME",
-                   help="appearance condition the renderer applies: " + ", ".join(CONDITIONS) + " (default: default, "
-                   "the scene as built; see README 'Appearance conditions')")
+    p.add_argument("--condition", default=default, metavar="NAME",
+                   help="appearance condition the renderer applies: " + ", ".join(CONDITIONS) + (
+                       " (default: default, the scene as built" if default else
+                       " (default: the --features store's, else default, the scene as built") +
+                   "; see README 'Appearance conditions')")
+
+
+def _check_condition(a: argparse.Namespace) -> None:
+    """An unknown --condition is an error listing the known ones, before anything is built."""
+    if getattr(a, "condition", None) is not None:
+        from .sim.conditions import get_condition
+
+        get_condition(a.condition)
 
 
 def _add_input_paths(p: argparse.ArgumentParser) -> None:
@@ -78,6 +88,7 @@ def _add_input_paths(p: argparse.ArgumentParser) -> None:
     p.add_argument("--scenes", help="scene-set folder (default: the preset's)")
     p.add_argument("--features", help="feature store (default: WORKDIR/features/..., rendered if missing)")
     p.add_argument("--data", help="episode folder (default: WORKDIR/data/..., made if missing)")
+    _add_condition(p, default=None)
 
 
 def _add_agent_inputs(p: argparse.ArgumentParser) -> None:
@@ -276,12 +287,14 @@ def cmd_train_base(a: argparse.Namespace) -> int:
     sets = _parse_sets(a.set)
     check_settings(a.preset, sets, a.frame)  # a bad --set fails before anything is built
     device = _compute(a)
+    _check_condition(a)
     out = check_out_file(a.out) if a.out else base_checkpoint_path(a.workdir, a.preset, a.seed, a.blind)
     from .agent.trainer import read_log
 
     read_log(out.with_suffix(".jsonl"))  # a foreign log beside the checkpoint is refused before anything is written
     inp = rank0_first(lambda: prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed,
-                                      progress=not a.quiet, need_features=a.observations == "store"), device)
+                                      progress=not a.quiet, need_features=a.observations == "store",
+                                      condition=a.condition), device)
     r = train_base(inp, a.preset, out, seed=a.seed, blind=a.blind, iterations=a.iterations,
                    observations=a.observations, progress=not a.quiet, frame=a.frame, sets=sets, device=device)
     print(json.dumps({"checkpoint": str(out), "iterations": r["iterations"], "seconds": r["seconds"], "eval": r["eval"]}, indent=1))
@@ -298,11 +311,12 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
     from .data.tokenizer import Tokenizer
 
     device = _compute(a)
+    _check_condition(a)
     check_own_file(a.out, "evaluate", _is_evaluation)
     if a.checkpoint != "random":
         load_checkpoint(a.checkpoint)  # a bad checkpoint fails before anything is built
     inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed, progress=not a.quiet,
-                  need_features=a.observations == "store")
+                  need_features=a.observations == "store", condition=a.condition)
     if a.checkpoint == "random":
         from .agent.baselines import evaluate_random
         from .data.r2r import Graphs
@@ -419,6 +433,7 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
             raise VlnclError(f"--eval-paths must be >= 0 (0 = all), got {a.eval_paths}")
         cfg = replace(cfg, eval_paths=a.eval_paths)
     device = _compute(a)
+    _check_condition(a)
     single = len(methods) == 1 and len(seeds) == 1
     root = check_out_dir(a.out) if a.out else Path(a.workdir) / "runs" / (
         f"cl-{a.preset}-{a.domains}-{methods[0]}-seed{seeds[0]}" if single else f"cl-{a.preset}-{a.domains}")
@@ -433,7 +448,7 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     timings: dict[str, str] = {}
     inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=0, progress=not a.quiet, timings=timings,
-                  need_features=a.observations == "store")
+                  need_features=a.observations == "store", condition=a.condition)
     base = Path(a.base) if a.base else base_checkpoint_path(a.workdir, a.preset)
     if not a.base:
         check_same_inputs(base, inp)

@@ -112,3 +112,19 @@ def test_render_panorama_draws_a_condition(tiny_dir, tmp_path, capsys):
                  "--out", str(tmp_path / "fog.png")]) == 2
     err = capsys.readouterr().err
     assert "unknown condition 'fog'" in err and "night" in err and not (tmp_path / "fog.png").exists()
+
+
+def test_the_agent_commands_pick_a_conditions_store(tiny_dir, tiny_store, tiny_data, tmp_path, capsys):
+    """--condition names the condition's own default store; a store given with --features must be of it."""
+    from vlncl.agent.pipeline import prepare
+
+    inp = prepare("tiny", tmp_path / "w", scenes=str(tiny_dir), data=str(tiny_data), need_features=False, condition="night")
+    assert inp.condition == "night" and inp.features.name.endswith("-night-cv1.h5")
+    inp = prepare("tiny", tmp_path / "w", scenes=str(tiny_dir), data=str(tiny_data), need_features=False, condition="wide-fov")
+    assert inp.vfov == 90.0 and "fov90" in inp.features.name
+    assert prepare("tiny", tmp_path / "w", scenes=str(tiny_dir), features=str(tiny_store), data=str(tiny_data)).condition == "default"
+    rc = main(["evaluate", "--checkpoint", "random", "--scenes", str(tiny_dir), "--features", str(tiny_store), "--data",
+               str(tiny_data), "--preset", "tiny", "--condition", "dim", "--out", str(tmp_path / "e.json"),
+               "--workdir", str(tmp_path / "w"), "-q"])
+    err = capsys.readouterr().err
+    assert rc == 2 and "rendered under condition 'default', not 'dim'" in err and not (tmp_path / "e.json").exists()

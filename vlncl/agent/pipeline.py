@@ -37,10 +37,12 @@ class Inputs:
 
 def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, features: str | None = None,
             data: str | None = None, encoder: str = "efficientnet-lite0", seed: int = 0, progress: bool = True,
-            need_features: bool = True, timings: dict | None = None) -> Inputs:
+            need_features: bool = True, timings: dict | None = None, condition: str | None = None) -> Inputs:
     """Resolve (and build where missing) the scene set, the feature store and the episodes.
 
     ``timings``, if given, gets each stage's wall time ("scenes", "features", "episodes"), or "cached".
+    ``condition`` picks the appearance condition of the default store (rendered under it if missing); a
+    store given explicitly carries its own, and naming another is an error.
     """
     import time
 
@@ -56,22 +58,30 @@ def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, fe
     t, built = time.perf_counter(), {}
     sc = Path(scenes) if scenes else scenes_for(preset, workdir, progress, built)
     took("scenes", t, bool(built))
-    res, vfov = preset.resolution, preset.vfov
-    feats = Path(features) if features else features_path(workdir, list_jobs(sc)[1], encoder, res, vfov)
+    from ..sim.conditions import get_condition
+
+    cond = get_condition(condition)
+    res, vfov = preset.resolution, cond.vfov or preset.vfov
+    feats = Path(features) if features else features_path(workdir, list_jobs(sc)[1], encoder, res, vfov, cond.name)
     if features and feats.is_file():
         # A store given explicitly sets the view settings (a checkpoint trained on it expects them).
         from ..features.store import read_settings
 
         st = read_settings(feats)  # not HDF5: the error names the file
         res, vfov, encoder = int(st.get("resolution", res)), float(st.get("vfov", vfov)), str(st.get("encoder", encoder))
-        condition = str(st.get("condition", "default"))
+        has = str(st.get("condition", "default"))
+        if condition is not None and has != cond.name:
+            raise VlnclError(f"{feats}: rendered under condition {has!r}, not {cond.name!r} (--condition); give its "
+                             "store, or leave --condition out")
+        condition = has
     else:
-        condition = "default"
+        condition = cond.name
     t, build = time.perf_counter(), need_features and not feats.is_file()
     if build:
         from ..features.encoders import Encoder
 
-        render_features(sc, feats, Encoder(encoder), resolution=res, vfov=vfov, workers=2, progress=progress)
+        render_features(sc, feats, Encoder(encoder), resolution=res, vfov=vfov, workers=2, progress=progress,
+                        condition=condition)
     took("features", t, build)
     dd = Path(data) if data else workdir / "data" / f"{sc.name}-{preset_name}-seed{seed}"
     t, build = time.perf_counter(), not (dd / "R2R_train.json").is_file()
