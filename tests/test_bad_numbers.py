@@ -69,6 +69,11 @@ BAD = [
     (["train-base", "--condition", "fog"], "unknown condition 'fog'"),
     (["evaluate", "--checkpoint", "random", "--out", "e.json", "--condition", "fog"], "unknown condition 'fog'"),
     (["run-continual", "--condition", "fog"], "unknown condition 'fog'"),
+    (["run-continual", "--stream", "seasons"], "unknown stream 'seasons'; known streams: houses, conditions, mixed"),
+    (["run-continual", "--conditions", "dim,night"], "--conditions goes with --stream conditions or mixed"),
+    (["run-continual", "--stream", "conditions", "--conditions", "dim,fog"], "unknown condition 'fog'"),
+    (["run-continual", "--stream", "conditions", "--conditions", "dim"], "at least 2 conditions"),
+    (["run-continual", "--stream", "mixed", "--conditions", "dim,dim"], "named twice"),
     (["nosuch-command"], "invalid choice"),
 ]
 

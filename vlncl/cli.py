@@ -434,9 +434,13 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
         cfg = replace(cfg, eval_paths=a.eval_paths)
     device = _compute(a)
     _check_condition(a)
+    from .continual.streams import check_stream
+
+    conditions = check_stream(a.stream, [c.strip() for c in a.conditions.split(",") if c.strip()] if a.conditions else None)
     single = len(methods) == 1 and len(seeds) == 1
+    stream_tag = "" if a.stream == "houses" else f"-{a.stream}"
     root = check_out_dir(a.out) if a.out else Path(a.workdir) / "runs" / (
-        f"cl-{a.preset}-{a.domains}-{methods[0]}-seed{seeds[0]}" if single else f"cl-{a.preset}-{a.domains}")
+        f"cl-{a.preset}-{a.domains}{stream_tag}-{methods[0]}-seed{seeds[0]}" if single else f"cl-{a.preset}-{a.domains}{stream_tag}")
     from .continual.protocol import is_run_entry
     from .io import refuse_foreign
 
@@ -459,12 +463,19 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
         timings["base agent"] = _took(t)
     else:
         timings["base agent"] = "cached"
+    from .agent.pipeline import condition_inputs
+
+    t = time.perf_counter()
+    stream_inputs = {c: condition_inputs(inp, c, a.workdir, a.observations, progress=not a.quiet) for c in conditions}
+    if conditions:
+        timings["condition features"] = _took(t) if a.observations == "store" else "live"
     t = time.perf_counter()
     results = []
     for m in methods:
         for sd in seeds:
             out = root if single else root / f"{m}-seed{sd}"
-            run = Run(m, a.domains, inp, base, cfg, seed=sd, params=params[m], device=device, observations=a.observations)
+            run = Run(m, a.domains, inp, base, cfg, seed=sd, params=params[m], device=device, observations=a.observations,
+                      stream=a.stream, stream_inputs=stream_inputs)
             try:
                 r = run_continual(run, out, progress=not a.quiet)
             finally:
@@ -656,6 +667,11 @@ def build_parser() -> argparse.ArgumentParser:
     rc.add_argument("--eval-paths", type=count(0), help="held-out paths scored per domain after each domain "
                     "(default 0 = all; a cap keeps the 46-48-domain seen splits affordable on a CPU)")
     rc.add_argument("--set", action="append", metavar="KEY=VALUE", help="a strategy parameter, e.g. --set beta=0.3 (repeatable)")
+    rc.add_argument("--stream", default="houses", metavar="{houses,conditions,mixed}",
+                    help="what a task domain is: a house as built (houses, the default), one appearance condition over "
+                    "all the split's houses (conditions), or a house under a seeded condition (mixed)")
+    rc.add_argument("--conditions", metavar="A,B,...", help="the conditions of --stream conditions or mixed "
+                    "(default: all but default)")
     rc.add_argument("--observations", default="store", choices=["store", "live"],
                     help="features from the store, or rendered when first needed and written through to it (live)")
     _add_input_paths(rc)

@@ -67,14 +67,16 @@ def _row(r: dict) -> str:
     from .continual.base import STRATEGIES
 
     available()
+    stream = r.get("stream") or "houses"
+    tag = "" if stream == "houses" else f" [{stream}: {', '.join(r.get('conditions') or [])}]"
     params = (r.get("fingerprint") or {}).get("params") or (r.get("config") or {}).get("params") or {}
     cls = STRATEGIES.get(r["method"])
     if cls is None:
-        return r["method"]
+        return r["method"] + tag
     changed = {k: v for k, v in params.items() if k in cls.defaults and v != cls.defaults[k]}
     if not changed:
-        return r["method"]
-    return r["method"] + " (" + ", ".join(f"{k}={v}" for k, v in sorted(changed.items())) + ")"
+        return r["method"] + tag
+    return r["method"] + " (" + ", ".join(f"{k}={v}" for k, v in sorted(changed.items())) + ")" + tag
 
 
 def _setting(r: dict) -> dict:

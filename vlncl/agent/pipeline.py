@@ -91,6 +91,29 @@ def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, fe
     return Inputs(sc, feats, dd, res, vfov, encoder, condition)
 
 
+def condition_inputs(inp: Inputs, condition: str, workdir: str | Path, observations: str = "store",
+                     progress: bool = True) -> Inputs:
+    """The same scenes and episodes under another appearance condition: its features are the condition's
+    store beside the default ones (``WORKDIR/features/...-<condition>-cv<version>.h5``), rendered if it is
+    missing and the features come from stores (live observations fill it as they go)."""
+    from dataclasses import replace
+
+    from ..features.extract import list_jobs, render_features
+    from ..sim.conditions import get_condition
+
+    cond = get_condition(condition)
+    if cond.name == inp.condition:
+        return inp
+    vfov = cond.vfov or inp.vfov
+    feats = features_path(workdir, list_jobs(inp.scenes)[1], inp.encoder, inp.resolution, vfov, cond.name)
+    if observations == "store" and not feats.is_file():
+        from ..features.encoders import Encoder
+
+        render_features(inp.scenes, feats, Encoder(inp.encoder), resolution=inp.resolution, vfov=vfov, workers=2,
+                        progress=progress, condition=cond.name)
+    return replace(inp, features=feats, vfov=vfov, condition=cond.name)
+
+
 def wall_time(seconds: float) -> str:
     """A stage's wall time as printed in the stage timings: ``37 s``, ``14 min 05 s``."""
     return f"{int(seconds // 60)} min {seconds % 60:02.0f} s" if seconds >= 60 else f"{seconds:.0f} s"

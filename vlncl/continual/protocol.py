@@ -143,11 +143,12 @@ class Run:
     """Everything one protocol run needs, loaded and checked up front (bad input fails before any training)."""
 
     def __init__(self, method: str, split: str, inp, base_checkpoint: str | Path, cfg: ContinualConfig,
-                 seed: int = 0, params: dict | None = None, device: str = "cpu", observations: str = "store"):
+                 seed: int = 0, params: dict | None = None, device: str = "cpu", observations: str = "store",
+                 stream: str = "houses", stream_inputs: dict | None = None):
         from ..agent.pipeline import build_env, input_identity
         from ..agent.rollout import Batcher, LossWeights
         from ..agent.trainer import check_features, load_checkpoint, load_navigator
-        from ..data.r2r import domains, expand_instructions, load_episodes
+        from ..data.r2r import expand_instructions, load_episodes
         from ..data.tokenizer import Tokenizer
         from ..metrics import Geodesic
 
@@ -162,8 +163,20 @@ class Run:
         self.mcfg = self.model.cfg
         self.max_actions = int(state.get("train_config", {}).get("max_actions", 15))
         self.observations = observations
+        from .streams import ConditionedGraphs, ConditionedObservations, check_stream, stream_domains
+
+        self.stream = stream
+        self.conditions = check_stream(stream, sorted(stream_inputs or {}, key=list(stream_inputs or {}).index))
         self.env = build_env(inp, observations, self.max_actions)
         check_features(self.base, state, self.env.obs)
+        if stream != "houses":  # every condition's features, each checked against the checkpoint's record
+            from ..agent.env import NavEnv
+
+            providers = {"default": self.env.obs}
+            for c in self.conditions:
+                providers[c] = build_env(stream_inputs[c], observations, self.max_actions).obs
+                check_features(self.base, state, providers[c])
+            self.env = NavEnv(ConditionedGraphs(self.env.graphs), ConditionedObservations(providers), self.max_actions)
         self.tok = Tokenizer.load(inp.data / "vocab.txt", max_length=self.mcfg.max_text)
         if len(self.tok) != self.mcfg.vocab_size:
             raise VlnclError(f"{self.base}: made for a vocabulary of {self.mcfg.vocab_size} words, "
@@ -185,7 +198,7 @@ class Run:
             eps = [e for e in eps if e["scan"] not in self.skipped]
             if not eps:
                 raise VlnclError(f"{path}: every domain has a single episode; a domain needs at least 2 (adaptation and held-out)")
-        doms = domains(eps, seed=cfg.data_seed, adapt_ratio=cfg.adapt_ratio)
+        doms = stream_domains(stream, eps, self.conditions, cfg.data_seed, cfg.adapt_ratio)
         order = np.random.default_rng([seed, 11]).permutation(len(doms))
         self.domains = [doms[i] for i in order]
         for d in self.domains:
@@ -195,7 +208,7 @@ class Run:
         # Genuine R2R ships test_unseen without paths, so a data folder may lack it: then Table 2 is skipped.
         self.test = load_episodes(test_file, self.env.graphs, allow_empty=True) if test_file.is_file() else []
         items = [t for d in self.domains for t in expand_instructions(d.adapt)]
-        scans = sorted({e["scan"] for e in eps} | {e["scan"] for e in self.test})
+        scans = sorted({e["scan"] for d in self.domains for e in d.adapt + d.held_out} | {e["scan"] for e in self.test})
         self.dists = {s: Geodesic(self.env.graphs[s]) for s in scans}
         self.batcher = Batcher(self.env, self.mcfg.feat_dim, device)
         self.ctx = Context(self.model, self.env, self.batcher, self.tok, self.dists, LossWeights(), cfg,
@@ -203,7 +216,8 @@ class Run:
         self.strategy = self.strategy_cls(self.ctx, self.params)
         self.cache = EvalCache(self.base)
         # The data and features by content, not path: a moved work folder resumes and reuses its runs.
-        self.identity = input_identity(inp, (f"R2R_{SPLITS[split]}.json", "R2R_test_unseen.json"), obs=self.env.obs)
+        self.identity = input_identity(inp, (f"R2R_{SPLITS[split]}.json", "R2R_test_unseen.json"),
+                                       obs=self.env.obs.providers["default"] if stream != "houses" else self.env.obs)
 
     def fingerprint(self) -> dict:
         """What makes two runs the same run (a resumed run must match it)."""
@@ -212,7 +226,13 @@ class Run:
         return {"method": self.method, "split": self.split, "seed": self.seed, "config": cfg,
                 "params": self.strategy.resolved_params(), "base_checkpoint_sha256": self.cache.sha,
                 "data": self.identity["data"], "features": self.identity["features"],
-                "domains": [d.scan for d in self.domains]}
+                "domains": [d.scan for d in self.domains],
+                **({"stream": self.stream, "conditions": self._condition_versions()} if self.stream != "houses" else {})}
+
+    def _condition_versions(self) -> dict:
+        from ..sim.conditions import get_condition
+
+        return {c: get_condition(c).version for c in self.conditions}
 
     def same_run(self, saved: dict) -> bool:
         """Whether a saved fingerprint is this run's (one from before content identities matches by paths)."""
@@ -453,6 +473,8 @@ def build_results(run: Run, rows, test_before: dict, test_after: dict, timing: d
         "held_out_episodes": [len(run.scored(d)) for d in run.domains],
         "adapt_episodes": [len(d.adapt) for d in run.domains],
         "skipped_domains": run.skipped,
+        "stream": run.stream,
+        "conditions": run.conditions,
         **{f"{k}_matrix": v for k, v in mats.items()},
         "metrics": metrics,
         "test_unseen": {"before": test_before, "after": test_after},

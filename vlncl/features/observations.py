@@ -254,7 +254,7 @@ class _Memo:
         for f in self._open.values():
             f.close()
         self._open.clear()
-        if not self.writer.missing():
+        if not self.writer.missing() and any(self.writer.parts.glob("part-*.h5")):
             from ..io import locked
 
             try:
@@ -262,3 +262,5 @@ class _Memo:
                     self.writer.finish()
             except VlnclError:
                 pass  # another process is writing the store; the parts stay for it or a later run
+        elif self.writer.created_parts and not any(self.writer.parts.glob("part-*.h5")):
+            self.writer.abandon()  # nothing was rendered: leave no empty part folder beside a complete store
