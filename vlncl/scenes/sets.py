@@ -181,7 +181,11 @@ def build_set(name: str, out: str | Path, seed: int | None = None, workers: int 
 
         bar = tqdm(total=len(jobs), desc=f"build {s.version}", unit="scene", disable=not progress)
         if workers > 1 and len(jobs) > 1:
-            with ProcessPoolExecutor(max_workers=workers) as ex:
+            import multiprocessing as mp
+
+            # spawn, not fork: a process that has run torch, ONNX Runtime or a GL context holds thread-pool
+            # locks that a forked child inherits locked (seen: build workers hung in numpy after the live tests)
+            with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as ex:
                 for _ in ex.map(_build_one, jobs):
                     bar.update()
         else:
