@@ -313,8 +313,7 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
     device = _compute(a)
     _check_condition(a)
     check_own_file(a.out, "evaluate", _is_evaluation)
-    if a.checkpoint != "random":
-        load_checkpoint(a.checkpoint)  # a bad checkpoint fails before anything is built
+    state = load_checkpoint(a.checkpoint) if a.checkpoint != "random" else None  # fails before anything is built
     inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed, progress=not a.quiet,
                   need_features=a.observations == "store", condition=a.condition)
     if a.checkpoint == "random":
@@ -326,7 +325,6 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
         write_json(Path(a.out), {"split": a.split, "checkpoint": "random", "metrics": metrics, "trajectories": traj})
         print(json.dumps(metrics, indent=1))
         return 0
-    state = load_checkpoint(a.checkpoint)
     model = load_navigator(a.checkpoint, state, device)
     mcfg = model.cfg
     env = build_env(inp, a.observations, state.get("train_config", {}).get("max_actions", 15))

@@ -68,14 +68,18 @@ def _blocking_file(p: Path) -> Path | None:
     return None
 
 
+def _check_name(p: Path, flag: str) -> None:
+    if len(p.name.encode()) > MAX_NAME:
+        raise VlnclError(f"{p}: the name is {len(p.name.encode())} bytes long; {flag} takes at most {MAX_NAME} "
+                         "(its temporary and lock files add to it, and a file name holds 255)")
+
+
 def check_out_file(path: str | os.PathLike, flag: str = "--out") -> Path:
     """Refuse, before any work, an output file path that is a folder or lies under a file."""
     if str(path).endswith(("/", os.sep)):
         raise VlnclError(f"{path}: ends with '/'; {flag} wants a file path")
     p = Path(path)
-    if len(p.name.encode()) > MAX_NAME:
-        raise VlnclError(f"{p}: the name is {len(p.name.encode())} bytes long; {flag} takes at most {MAX_NAME} "
-                         "(its temporary and lock files add to it, and a file name holds 255)")
+    _check_name(p, flag)
     if p.is_dir():
         raise VlnclError(f"{p}: is a folder; {flag} wants a file path")
     if p.is_symlink() and not p.exists():
@@ -91,9 +95,7 @@ def check_out_file(path: str | os.PathLike, flag: str = "--out") -> Path:
 def check_out_dir(path: str | os.PathLike, flag: str = "--out") -> Path:
     """Refuse, before any work, an output folder that is a file or lies under a file."""
     p = Path(path)
-    if len(p.name.encode()) > MAX_NAME:
-        raise VlnclError(f"{p}: the name is {len(p.name.encode())} bytes long; {flag} takes at most {MAX_NAME} "
-                         "(its temporary and lock files add to it, and a file name holds 255)")
+    _check_name(p, flag)
     if p.exists() and not p.is_dir():
         raise VlnclError(f"{p}: is a file; {flag} wants a folder")
     blocker = _blocking_file(p)

@@ -158,6 +158,13 @@ def _sha(*paths: Path) -> str:
     return h.hexdigest()[:16]
 
 
+def _as_built(feats: dict) -> dict:
+    """Feature settings of the scene as built are recorded as before conditions existed, so older runs still match."""
+    if (feats.get("condition"), feats.get("condition_version")) == ("default", "1"):
+        return {k: v for k, v in feats.items() if k not in ("condition", "condition_version")}
+    return feats
+
+
 def input_identity(inp: Inputs, episode_files: tuple[str, ...] = ("R2R_train.json",), obs=None) -> dict:
     """What the inputs are, wherever they live: so a work folder can be moved or copied and still be recognised.
 
@@ -172,11 +179,7 @@ def input_identity(inp: Inputs, episode_files: tuple[str, ...] = ("R2R_train.jso
     memo = getattr(obs, "memo", None)
     if memo is not None or inp.features.is_file():
         st = memo.settings if memo is not None else read_settings(inp.features)
-        feats = {k: str(st[k]) for k in SETTINGS_KEYS if k in st}
-        if (feats.get("condition"), feats.get("condition_version")) == ("default", "1"):
-            # the scene as built: recorded as before conditions existed, so older runs still match
-            feats.pop("condition")
-            feats.pop("condition_version")
+        feats = _as_built({k: str(st[k]) for k in SETTINGS_KEYS if k in st})
     else:  # live observations
         feats = {"encoder": inp.encoder, "resolution": str(inp.resolution), "vfov": str(inp.vfov)}
     return {"scenes": _sha(inp.scenes / "scene_set.json", inp.scenes / "scenes.txt"), "features": feats,
@@ -315,9 +318,7 @@ def check_same_inputs(ckpt: str | Path, inp: Inputs, obs=None) -> None:
     old = saved.get("inputs", {})
     if "identity" in saved:  # compared by content: a moved or copied work folder is still the same inputs
         ident = input_identity(inp, obs=obs)
-        was = saved["identity"]
-        if (was["features"].get("condition"), was["features"].get("condition_version")) == ("default", "1"):
-            was = {**was, "features": {k: v for k, v in was["features"].items() if not k.startswith("condition")}}
+        was = {**saved["identity"], "features": _as_built(saved["identity"]["features"])}
         what = {"scenes": "the scene set's listing differs",
                 "data": "the episode files or the vocabulary differ",
                 "features": "; ".join(f"{k} {was['features'].get(k)!r} -> {ident['features'].get(k)!r}"

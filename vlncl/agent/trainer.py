@@ -155,13 +155,18 @@ def model_config(path, state: dict) -> ModelConfig:
 def load_navigator(path, state: dict, device: str = "cpu") -> Navigator:
     """The checkpoint's navigator, its weights loaded; weights that do not fit the config are an error naming the file."""
     nav = Navigator(model_config(path, state))
+    load_weights(nav, path, state)
+    return nav.to(device)
+
+
+def load_weights(nav: Navigator, path, state: dict) -> None:
+    """Load a checkpoint's weights into ``nav``; weights that do not fit its config are an error naming the file."""
     try:
         nav.load_state_dict(state["model"])
     except RuntimeError as e:
         lines = [x.strip() for x in str(e).splitlines() if x.strip()]
         raise VlnclError(f"{path}: its weights do not fit the model its model_config describes "
                          f"({lines[1] if len(lines) > 1 else lines[0] if lines else 'load_state_dict failed'})") from e
-    return nav.to(device)
 
 
 def read_log(path: Path) -> list[dict]:
@@ -321,7 +326,7 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
     if out.is_file():
         state = load_checkpoint(out, model_cfg)
         check_features(out, state, env.obs)
-        nav.load_state_dict(load_navigator(out, state).state_dict())
+        load_weights(nav, out, state)
         if state["optim"]:
             optim.load_state_dict(state["optim"])
         start = state["step"]

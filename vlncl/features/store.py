@@ -137,9 +137,7 @@ def _attrs(f, path=None) -> dict:
             raise VlnclError(f"{path or f.filename}: attribute {k!r} is {v!r}, expected "
                              f"{ {bool: 'true or false', int: 'an integer', float: 'a finite number', str: 'a string'}[want]}")
         out[k] = bool(v) if want is bool else int(v) if want is int else float(v) if want is float else v
-    if str(out.get("renderer", "")).startswith("mujoco-"):  # stores from before conditions saw the scene as built
-        out.setdefault("condition", "default")
-        out.setdefault("condition_version", 1)
+    out = _with_condition(out)
     if out.get("dtype") is not None:
         try:
             np.dtype(out["dtype"])

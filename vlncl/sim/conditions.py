@@ -134,14 +134,19 @@ def _area(poly) -> float:
 WARM = np.array([1.0, 0.72, 0.42])
 
 
+def _replace_lights(spec, ambient, diffuse) -> None:
+    """Turn the scene's own lights off and set the headlight (a condition then adds the lights it brings)."""
+    hl = spec.visual.headlight
+    hl.ambient = np.array(ambient)
+    hl.diffuse = np.array(diffuse)
+    for lt in spec.lights:
+        lt.active = False
+
+
 def _night(spec, scene, rng) -> None:
     import mujoco
 
-    hl = spec.visual.headlight
-    hl.ambient = np.array([0.10, 0.085, 0.07])
-    hl.diffuse = np.array([0.05, 0.045, 0.04])
-    for lt in spec.lights:
-        lt.active = False
+    _replace_lights(spec, [0.10, 0.085, 0.07], [0.05, 0.045, 0.04])
     for pos in _lamp_spots(scene, MAX_GL_LIGHTS - 1):  # the headlight is one of the 8
         # A spot lighting the hemisphere below it: MuJoCo's OpenGL renderer draws spot and directional
         # lights only (a light of type 'point' changed no pixel when measured).
@@ -160,11 +165,7 @@ def _night(spec, scene, rng) -> None:
 def _warm_sun(spec, scene, rng) -> None:
     import mujoco
 
-    hl = spec.visual.headlight
-    hl.ambient = np.array([0.36, 0.30, 0.22])
-    hl.diffuse = np.array([0.16, 0.12, 0.08])
-    for lt in spec.lights:
-        lt.active = False
+    _replace_lights(spec, [0.36, 0.30, 0.22], [0.16, 0.12, 0.08])
     sun = spec.worldbody.add_light()
     sun.type = mujoco.mjtLightType.mjLIGHT_DIRECTIONAL
     d = np.array([-0.85, -0.35, -0.26])  # 15 degrees above the horizon
