@@ -117,6 +117,7 @@ class LiveObservations:
     """
 
     memo_every = 16  # viewpoints per part written through to the memo store
+    renderer_cache = 8  # open renderers (one per house, each with its GL context) kept between viewpoints
 
     def __init__(self, scenes_dir: str | Path, encoder, resolution: int = 128, vfov: float = 60.0, cache_size: int = 4096,
                  condition: str | None = None, memo: str | Path | None = None):
@@ -131,8 +132,7 @@ class LiveObservations:
         self.dim = encoder.dim
         self._cache: OrderedDict = OrderedDict()
         self._cache_size = cache_size
-        self._renderer = None
-        self._scan = None
+        self._renderers: OrderedDict = OrderedDict()  # scan -> its open renderer (the most recent few)
         self._positions: dict[str, dict[str, list[float]]] = {}
         self._json = json
         self.memo = None if memo is None else _Memo(Path(memo), self)
@@ -166,15 +166,18 @@ class LiveObservations:
 
     def _render(self, scan: str, viewpoint: str) -> np.ndarray:
         pos = self._position(scan, viewpoint)
-        if scan != self._scan:
+        r = self._renderers.get(scan)
+        if r is None:
+            # Evaluation batches mix houses, so a renderer (compile, GL context, upload) is kept per house:
+            # up to renderer_cache of them, the least recently used closed first.
             from ..sim.render import PanoramaRenderer
 
-            if self._renderer is not None:
-                self._renderer.close()
-            self._renderer = PanoramaRenderer(self.scenes_dir / scan / "scene.xml", self.resolution, self.vfov,
-                                              condition=self.condition.name)
-            self._scan = scan
-        rgb, _ = self._renderer.render_panorama(pos)
+            if len(self._renderers) >= self.renderer_cache:
+                self._renderers.popitem(last=False)[1].close()
+            r = self._renderers[scan] = PanoramaRenderer(self.scenes_dir / scan / "scene.xml", self.resolution, self.vfov,
+                                                         condition=self.condition.name)
+        self._renderers.move_to_end(scan)
+        rgb, _ = r.render_panorama(pos)
         f = self.encoder.encode(rgb)
         self.rendered += 1
         if self.memo is not None:
@@ -185,9 +188,8 @@ class LiveObservations:
     def close(self) -> None:
         if self.memo is not None:
             self.memo.close()
-        if self._renderer is not None:
-            self._renderer.close()
-            self._renderer = None
+        while self._renderers:
+            self._renderers.popitem()[1].close()
 
 
 class _Memo:
