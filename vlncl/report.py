@@ -1,11 +1,15 @@
 """``vlncl report``: Markdown tables and PNG plots from ``run-continual`` results.
 
-Tables (mean +- std over seeds where a method has several):
+Tables (mean +- sample std over seeds where a method has several, with a 95% t-interval of the mean in
+``summary.csv``):
 
 * the paper's Table 3: methods x (ST train seen, ST val seen, UT val unseen);
 * every continual metric per split: ST, UT, BWT, FWT, forgetting, ACC;
 * the paper's Table 4: Init, Max and Min of SR and OSR per split;
-* the paper's Table 2: test_unseen before and after continual learning.
+* the paper's Table 2: test_unseen before and after continual learning;
+* paired differences over common seeds of every method against ``finetune`` and against ``dual-sr`` (the
+  same stream and budgets; for a given seed every method sees the same domain order and batches), each
+  with its 95% t-interval, marked where the interval excludes zero.
 
 The same numbers, machine-readable: ``summary.csv`` and ``summary.json`` (one row per method, split
 and metric: mean, std, n, seeds).
@@ -112,11 +116,35 @@ def check_comparable(results: list[dict]) -> None:
         seeds[sk] = r["_path"]
 
 
+# Two-sided 95% quantiles of Student's t, by degrees of freedom (from 31 on, the normal's 1.96 is within 2.5%).
+T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228,
+        11: 2.201, 12: 2.179, 13: 2.160, 14: 2.145, 15: 2.131, 16: 2.120, 17: 2.110, 18: 2.101, 19: 2.093, 20: 2.086,
+        21: 2.080, 22: 2.074, 23: 2.069, 24: 2.064, 25: 2.060, 26: 2.056, 27: 2.052, 28: 2.048, 29: 2.045, 30: 2.042}
+
+
+def t975(df: int) -> float:
+    return T975.get(df, 1.96 + 2.4 / df)
+
+
+def _clean(values: list) -> list[float]:
+    return [float(x) for x in values if x is not None and not (isinstance(x, float) and math.isnan(x))]
+
+
 def _stat(values: list) -> tuple[float, float, int]:
-    v = [x for x in values if x is not None and not (isinstance(x, float) and math.isnan(x))]
+    """Mean, sample standard deviation (ddof 1; 0 for one value) and count."""
+    v = _clean(values)
     if not v:
         return float("nan"), float("nan"), 0
-    return float(np.mean(v)), float(np.std(v)) if len(v) > 1 else 0.0, len(v)
+    return float(np.mean(v)), float(np.std(v, ddof=1)) if len(v) > 1 else 0.0, len(v)
+
+
+def interval(values: list) -> tuple[float, float] | None:
+    """The 95% t-interval of the mean (None for fewer than two values)."""
+    m, sd, n = _stat(values)
+    if n < 2:
+        return None
+    h = t975(n - 1) * sd / math.sqrt(n)
+    return m - h, m + h
 
 
 def fmt(values: list, signed: bool = False) -> str:
@@ -213,6 +241,62 @@ def table_test_unseen(results: list[dict]) -> str:
     return "\n".join(lines)
 
 
+PAIRED_AGAINST = ("finetune", "dual-sr")
+PAIRED_METRICS = ("st", "ut", "forgetting", "acc")
+
+
+def _stream_key(r: dict) -> tuple:
+    return (r["split"], r.get("stream", "houses"), tuple(r.get("conditions") or ()))
+
+
+def paired_rows(results: list[dict]) -> list[dict]:
+    """Each row against each reference (finetune, dual-sr) of the same split and stream, over their common seeds:
+    the mean paired difference (row minus reference) of ST, UT, forgetting and ACC, and its 95% t-interval."""
+    g = group(results)
+    out = []
+    for (label, split), rs in g.items():
+        key = _stream_key(rs[0])
+        for (ref_label, ref_split), refs in g.items():
+            plain = ref_label.split(" [")[0] == refs[0]["method"]  # the reference at its default parameters
+            if ref_label == label or refs[0]["method"] not in PAIRED_AGAINST or not plain or \
+                    _stream_key(refs[0]) != key or ref_split != split:
+                continue
+            mine, theirs = {r["seed"]: r for r in rs}, {r["seed"]: r for r in refs}
+            seeds = sorted(set(mine) & set(theirs))
+            if not seeds:
+                continue
+            for k in PAIRED_METRICS:
+                d = [mine[sd]["metrics"][k] - theirs[sd]["metrics"][k] for sd in seeds]
+                ci = interval(d)
+                out.append({"method": label, "against": ref_label, "split": split, "metric": k,
+                            "mean": float(np.mean(d)), "ci95": None if ci is None else [ci[0], ci[1]],
+                            "significant": ci is not None and (ci[0] > 0 or ci[1] < 0), "seeds": seeds})
+    return out
+
+
+def table_paired(results: list[dict]) -> str:
+    rows = paired_rows(results)
+    if not rows:
+        return "No method shares seeds with finetune or dual-sr here."
+    lines = ["| Method | minus | Split | seeds | " + " | ".join(k.upper() if k in ("st", "ut", "acc") else k.capitalize()
+                                                            for k in PAIRED_METRICS) + " |",
+             "|---|---|---|---|" + "---|" * len(PAIRED_METRICS)]
+    by: dict = defaultdict(dict)
+    for r in rows:
+        by[(r["method"], r["against"], r["split"])][r["metric"]] = r
+    order = {m: i for i, m in enumerate(_methods(results))}
+    for (m, ref, split), cells in sorted(by.items(), key=lambda kv: (kv[0][2], kv[0][1], order.get(kv[0][0], 0))):
+        txt = []
+        for k in PAIRED_METRICS:
+            c = cells[k]
+            t = f"{c['mean']:+.2f}"
+            if c["ci95"] is not None:
+                t += f" [{c['ci95'][0]:+.2f}, {c['ci95'][1]:+.2f}]" + (" *" if c["significant"] else "")
+            txt.append(t)
+        lines.append(f"| {m} | {ref} | {split} | {len(cells['st']['seeds'])} | " + " | ".join(txt) + " |")
+    return "\n".join(lines)
+
+
 def summary_rows(results: list[dict]) -> list[dict]:
     """One row per (method, split): mean, std and n over seeds of every scalar the tables show.
 
@@ -233,8 +317,10 @@ def summary_rows(results: list[dict]) -> list[dict]:
                     values[f"test_unseen_{when}_{k}"] = [_test(r, when, k) for r in rs]
             for k, v in values.items():
                 mean, std, n = _stat(v)
+                ci = interval(v)
                 rows.append({"method": m, "split": s, "metric": k, "mean": None if n == 0 else mean,
-                             "std": None if n == 0 else std, "n": n, "seeds": sorted(r["seed"] for r in rs)})
+                             "std": None if n == 0 else std, "n": n, "seeds": sorted(r["seed"] for r in rs),
+                             "ci95": None if ci is None else [ci[0], ci[1]]})
     return rows
 
 
@@ -244,10 +330,11 @@ def _csv(rows: list[dict]) -> str:
 
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["method", "split", "metric", "mean", "std", "n", "seeds"])
+    w.writerow(["method", "split", "metric", "mean", "std", "n", "seeds", "ci95_low", "ci95_high"])
     for r in rows:
         w.writerow([r["method"], r["split"], r["metric"], "" if r["mean"] is None else f"{r['mean']:.6g}",
-                    "" if r["std"] is None else f"{r['std']:.6g}", r["n"], " ".join(map(str, r["seeds"]))])
+                    "" if r["std"] is None else f"{r['std']:.6g}", r["n"], " ".join(map(str, r["seeds"])),
+                    *(["", ""] if r["ci95"] is None else [f"{r['ci95'][0]:.6g}", f"{r['ci95'][1]:.6g}"])])
     return buf.getvalue()
 
 
@@ -405,7 +492,7 @@ def write_report(results: list[dict], out: str | Path) -> Path:
     md = [
         "# VLNCL report", "",
         f"{len(results)} run(s); seeds per method and split: {', '.join(map(str, n_seeds))}. "
-        "Values are mean ± std over seeds (std only where there are several). "
+        "Values are mean ± sample std over seeds (std only where there are several). "
         "ST and UT are on SR, in percentage points (the paper's definitions; see vlncl/metrics.py).", "",
         "## Seen and unseen transfer (the paper's Table 3)", "", table_transfer(results), "",
         "## Every continual metric", "", table_all_metrics(results), "",
@@ -414,6 +501,10 @@ def write_report(results: list[dict], out: str | Path) -> Path:
         "(seen domains for train/val seen, unseen domains for val unseen) as domains are learned.", "",
         table_max_min(results), "",
         "## test_unseen before and after continual learning (the paper's Table 2)", "", table_test_unseen(results), "",
+        "## Paired differences over common seeds", "",
+        "Each method minus finetune and minus dual-sr, seed by seed (for a seed, every method meets the same domain "
+        "order and batches), then the mean and its 95% t-interval; * marks an interval that excludes zero.", "",
+        table_paired(results), "",
         "## Plots", "",
         *[f"![{f.stem}]({f.name})" for f in curves + heat], "",
         "Machine-readable: `summary.csv`, `summary.json` (mean, std, n per method, split and metric).", "",
@@ -422,7 +513,8 @@ def write_report(results: list[dict], out: str | Path) -> Path:
     ]
     rows = summary_rows(results)
     atomic_write_text(out / "summary.csv", _csv(rows))
-    atomic_write_json(out / "summary.json", {"rows": rows, "runs": [r["_path"] for r in results]})
+    atomic_write_json(out / "summary.json", {"rows": rows, "paired": paired_rows(results),
+                                              "runs": [r["_path"] for r in results]})
     path = out / "report.md"
     atomic_write_text(path, "\n".join(md))
     return path

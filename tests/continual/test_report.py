@@ -33,6 +33,17 @@ def test_methods_and_seeds_then_report(cl_inputs, cl_base, tmp_path, capsys):
     assert rows[("joint", "test_unseen_after_sr")]["seeds"] == "0 1"
     js = json.loads((root / "report" / "summary.json").read_text())
     assert len(js["runs"]) == 4 and len(js["rows"]) == len(rows)
+    # the std is the sample std, and the interval of the mean is Student's t with one degree of freedom
+    import math
+
+    assert abs(float(rows[("finetune", "st")]["std"]) - abs(st[0] - st[1]) / math.sqrt(2)) < 1e-4
+    lo, hi = float(rows[("finetune", "st")]["ci95_low"]), float(rows[("finetune", "st")]["ci95_high"])
+    assert abs((hi - lo) / 2 - 12.706 * abs(st[0] - st[1]) / 2) < 1e-3
+    # paired differences: joint minus finetune, seed by seed
+    pair = {p["metric"]: p for p in js["paired"] if p["method"] == "joint" and p["against"] == "finetune"}
+    jst = [json.loads((root / f"joint-seed{k}" / "results.json").read_text())["metrics"]["st"] for k in (0, 1)]
+    assert pair["st"]["seeds"] == [0, 1] and abs(pair["st"]["mean"] - (jst[0] - st[0] + jst[1] - st[1]) / 2) < 1e-6
+    assert "Paired differences" in md and "| joint | finetune | val_unseen | 2 |" in md
     # report again, elsewhere, from the command
     assert main(["report", str(root), "--out", str(tmp_path / "rep")]) == 0
     assert "UT val unseen" in capsys.readouterr().out and (tmp_path / "rep" / "report.md").is_file()
