@@ -17,6 +17,7 @@ from pathlib import Path
 import pytest
 
 from vlncl.cli import main
+from vlncl.data.episodes import EPISODE_VERSION
 
 WD = ["--workdir", "w"]  # commands that could build defaults are pointed at an empty work folder
 
@@ -366,6 +367,13 @@ CASES = [
     ("train-base/train split empty",
      lambda c: (["train-base", "--out", "b/model.pt", *c.agent_args(**{"--data": c.episodes()})],
                 write(c.episodes() / "R2R_train.json", "[]") and "R2R_train.json")),
+    ("evaluate/episodes of another generator version",
+     lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json", *c.agent_args(**{"--data": c.episodes()})],
+                edit(c.episodes() / "episodes.json", lambda e: e.update(episode_version=EPISODE_VERSION + 1))
+                and f"version {EPISODE_VERSION + 1}")),
+    ("evaluate/episode version not a number",
+     lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json", *c.agent_args(**{"--data": c.episodes()})],
+                edit(c.episodes() / "episodes.json", lambda e: e.update(episode_version="two")) and "episode_version")),
     ("evaluate/vocab missing",
      lambda c: (["evaluate", "--checkpoint", str(c.base), "--out", "e.json", *c.agent_args(**{"--data": c.episodes()})],
                 (c.episodes() / "vocab.txt").unlink() or "vocab.txt")),

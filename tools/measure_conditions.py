@@ -27,12 +27,12 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def successes(work: Path, preset: str, split: str, files: dict) -> dict:
     """Per condition: {path_id: [success of each of its instructions]} from the evaluations' trajectories."""
-    from vlncl.config import get_preset, scenes_for
+    from vlncl.config import data_path, get_preset, scenes_for
     from vlncl.data.r2r import Graphs
     from vlncl.metrics import Geodesic, success
 
     scenes = scenes_for(get_preset(preset), work, progress=False)
-    eps = json.loads((work / "data" / f"{scenes.name}-{preset}-seed0" / f"R2R_{split}.json").read_text())
+    eps = json.loads((data_path(work, scenes.name, preset, 0) / f"R2R_{split}.json").read_text())
     goal = {f"{e['path_id']}_{i}": (e["scan"], e["path"][-1], e["path_id"]) for e in eps for i in range(len(e["instructions"]))}
     graphs, geo = Graphs(scenes), {}
     out = {}

@@ -250,7 +250,7 @@ def cmd_merge_features(a: argparse.Namespace) -> int:
 
 
 def cmd_make_episodes(a: argparse.Namespace) -> int:
-    from .config import get_preset, scenes_for
+    from .config import data_path, get_preset, scenes_for
     from .data.episodes import EpisodeConfig, make_episodes
 
     preset = get_preset(a.preset)
@@ -261,7 +261,7 @@ def cmd_make_episodes(a: argparse.Namespace) -> int:
     for name in ("train_per_scene", "val_seen_per_scene", "unseen_per_scene"):
         if getattr(a, name) is not None:
             setattr(cfg, name, getattr(a, name))
-    out = Path(a.out) if a.out else Path(a.workdir) / "data" / f"{Path(scenes).name}-{a.preset}-seed{a.seed}"
+    out = Path(a.out) if a.out else data_path(a.workdir, Path(scenes).name, a.preset, a.seed)
     make_episodes(scenes, out, cfg, progress=not a.quiet)
     print(f"wrote {out}")
     return 0
@@ -270,10 +270,16 @@ def cmd_make_episodes(a: argparse.Namespace) -> int:
 def cmd_dataset_stats(a: argparse.Namespace) -> int:
     from .data.stats import dataset_stats, draw_histograms, format_stats
 
+    from .data.stats import compare_language, format_compare
+
     out = check_own_file(a.out if a.out else Path(a.data) / "stats.png", "dataset-stats", is_png)
     st = dataset_stats(a.data)
+    cmp = compare_language(a.data, a.compare) if a.compare else None
     print(format_stats(st))
-    draw_histograms(st, out)
+    if cmp is not None:
+        print()
+        print(format_compare(cmp))
+    draw_histograms(st, out, cmp)
     print(f"histograms: {out}")
     return 0
 
@@ -329,6 +335,9 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
     mcfg = model.cfg
     env = build_env(inp, a.observations, state.get("train_config", {}).get("max_actions", 15))
     check_features(a.checkpoint, state, env.obs)
+    from .data.episodes import check_episode_version
+
+    check_episode_version(a.checkpoint, state, inp.data)
     tok = Tokenizer.load(inp.data / "vocab.txt", max_length=mcfg.max_text)
     if len(tok) != mcfg.vocab_size:
         raise VlnclError(f"{a.checkpoint}: vocabulary of {mcfg.vocab_size} words, but {inp.data}/vocab.txt has {len(tok)}")
@@ -620,6 +629,8 @@ def build_parser() -> argparse.ArgumentParser:
                                    "vocabulary size and the share of <unk> words, per split.")
     d.add_argument("data", help="episode folder made by make-episodes")
     d.add_argument("--out", help="histogram PNG (default: DATA/stats.png)")
+    d.add_argument("--compare", metavar="R2R_JSON", help="a real R2R file (e.g. R2R_train.json): its length "
+                   "distribution, word types and top bigrams beside train's")
     _add_common(d)
     d.set_defaults(func=cmd_dataset_stats)
 

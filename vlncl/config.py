@@ -59,6 +59,17 @@ def scenes_for(preset: Preset, workdir: str | Path, progress: bool = True, built
     return out
 
 
+def data_path(workdir: str | Path, scenes_name: str, preset: str, seed: int) -> Path:
+    """Default episode folder, keyed by the scene set, the preset, the seed and the episode version.
+
+    Episodes of version 1 (before the grounded language of generator 2) kept the unversioned name.
+    """
+    from .data.episodes import EPISODE_VERSION
+
+    tag = "" if EPISODE_VERSION == 1 else f"-e{EPISODE_VERSION}"
+    return Path(workdir) / "data" / f"{scenes_name}-{preset}-seed{seed}{tag}"
+
+
 def features_path(workdir: str | Path, scene_set: str, encoder: str, resolution: int, vfov: float,
                   condition: str | None = None) -> Path:
     """Default feature-store path, keyed by everything that changes the features.

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from ..config import features_path, get_preset, scenes_for
+from ..config import data_path, features_path, get_preset, scenes_for
 from ..errors import VlnclError
 from ..io import holds_lock
 
@@ -83,7 +83,7 @@ def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, fe
         render_features(sc, feats, Encoder(encoder), resolution=res, vfov=vfov, workers=2, progress=progress,
                         condition=condition)
     took("features", t, build)
-    dd = Path(data) if data else workdir / "data" / f"{sc.name}-{preset_name}-seed{seed}"
+    dd = Path(data) if data else data_path(workdir, sc.name, preset_name, seed)
     t, build = time.perf_counter(), not (dd / "R2R_train.json").is_file()
     if build:
         make_episodes(sc, dd, EpisodeConfig.for_preset(preset_name, seed=seed), progress=progress)
@@ -291,8 +291,10 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
                                                  "inputs": resolved(inp), "identity": input_identity(inp, obs=env.obs),
                                                  "preset": preset})
     try:
+        from ..data.episodes import episode_version
+
         return train(mcfg, tcfg, env, tok, eps["train"], out, val={"val_seen": eps["val_seen"], "val_unseen": eps["val_unseen"]},
-                     progress=progress, device=device)
+                     progress=progress, device=device, episode_version=episode_version(inp.data))
     finally:
         env.obs.close()  # live observations write what they rendered through to the store
 

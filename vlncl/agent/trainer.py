@@ -306,8 +306,11 @@ class IterationLoss(torch.nn.Module):
 
 def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps: list[dict], out: Path,
           val: dict[str, list[dict]] | None = None, progress: bool = True, log_path: Path | None = None,
-          stop_after: int | None = None, device: str = "cpu") -> dict:
+          stop_after: int | None = None, device: str = "cpu", episode_version: int | None = None) -> dict:
     """Train (or resume) the navigator; writes ``out`` (the checkpoint) and a JSONL log beside it.
+
+    ``episode_version``: the version of the episodes' generator (recorded, and checked when resuming);
+    by default the current generator's, for episodes made by this code.
 
     Args:
         stop_after: stop after this many iterations of this call (to test resuming).
@@ -323,9 +326,17 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
     from ..features.observations import feature_record
 
     features = feature_record(env.obs)
+    if episode_version is None:
+        from ..data.episodes import EPISODE_VERSION as episode_version
     if out.is_file():
         state = load_checkpoint(out, model_cfg)
         check_features(out, state, env.obs)
+        from ..data.episodes import recorded_episode_version
+
+        had = recorded_episode_version(out, state)
+        if had != episode_version:
+            raise VlnclError(f"{out}: trained on episodes of version {had}, not {episode_version}; it cannot go on "
+                             "training on these (move it aside, or name another --out)")
         load_weights(nav, out, state)
         if state["optim"]:
             optim.load_state_dict(state["optim"])
@@ -379,12 +390,14 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
             with open(log_path, "a") as f:
                 f.write(json.dumps(rec) + "\n")
             if it % cfg.ckpt_every == 0 or it == cfg.iterations:
-                save_checkpoint(out, nav, optim, it, cfg, model_cfg, {"eval": last_eval, "features": features})
+                save_checkpoint(out, nav, optim, it, cfg, model_cfg, {"eval": last_eval, "features": features,
+                                                                   "episodes": {"version": episode_version}})
             bar.set_postfix(loss=f"{float(loss.detach()):.3f}", sr=f"{last_eval.get('val_unseen', {}).get('sr', float('nan')):.1f}")
             bar.update()
         if stop_after is not None and done_now >= stop_after:
             break
     bar.close()
     if rank == 0 and it % cfg.ckpt_every != 0:
-        save_checkpoint(out, nav, optim, it, cfg, model_cfg, {"eval": last_eval, "features": features})
+        save_checkpoint(out, nav, optim, it, cfg, model_cfg, {"eval": last_eval, "features": features,
+                                                                   "episodes": {"version": episode_version}})
     return {"iterations": it, "seconds": round(time.perf_counter() - t0, 2), "eval": last_eval, "model": nav}

@@ -177,6 +177,9 @@ class Run:
                 providers[c] = build_env(stream_inputs[c], observations, self.max_actions).obs
                 check_features(self.base, state, providers[c])
             self.env = NavEnv(ConditionedGraphs(self.env.graphs), ConditionedObservations(providers), self.max_actions)
+        from ..data.episodes import check_episode_version
+
+        check_episode_version(self.base, state, inp.data)
         self.tok = Tokenizer.load(inp.data / "vocab.txt", max_length=self.mcfg.max_text)
         if len(self.tok) != self.mcfg.vocab_size:
             raise VlnclError(f"{self.base}: made for a vocabulary of {self.mcfg.vocab_size} words, "

@@ -29,6 +29,7 @@ from .instructions import generate
 from .tokenizer import Tokenizer
 
 SPLITS = ("train", "val_seen", "val_unseen", "test_unseen")
+EPISODE_VERSION = 1  # recorded in episodes.json; bumped whenever the generator's output changes
 
 
 @dataclass
@@ -51,6 +52,36 @@ class EpisodeConfig:
         if preset == "tiny":
             return cls(train_per_scene=30, val_seen_per_scene=8, unseen_per_scene=20, min_edges=3, min_length=4.0, seed=seed)
         return cls(seed=seed)
+
+
+def episode_version(data_dir: str | Path) -> int:
+    """The episode version an episode folder records (``episodes.json``); folders from before versions are 1."""
+    f = Path(data_dir) / "episodes.json"
+    if not f.is_file():
+        return 1
+    v = read_json(f, "episode config", {"episode_version?": int}).get("episode_version", 1)
+    if v < 1:
+        raise VlnclError(f"{f}: field 'episode_version' is {v}, expected a positive integer")
+    return v
+
+
+def recorded_episode_version(checkpoint: str | Path, state: dict) -> int:
+    """The episode version a checkpoint records (1 for checkpoints from before versions)."""
+    rec = state.get("extra", {}).get("episodes", {"version": 1})
+    v = rec.get("version") if isinstance(rec, dict) else None
+    if not isinstance(v, int) or isinstance(v, bool) or v < 1:
+        raise VlnclError(f"{checkpoint}: field 'extra.episodes.version' is {v!r}, expected a positive integer")
+    return v
+
+
+def check_episode_version(checkpoint: str | Path, state: dict, data_dir: str | Path) -> None:
+    """Refuse episodes of another generator version than the checkpoint was trained on."""
+    had = recorded_episode_version(checkpoint, state)
+    now = episode_version(data_dir)
+    if had != now:
+        raise VlnclError(f"{checkpoint}: trained on episodes of version {had}, but {Path(data_dir) / 'episodes.json'} "
+                         f"records version {now} (the instruction generator changed); train a base agent on these "
+                         "episodes, or give the episodes it was trained on with --data")
 
 
 def candidate_paths(graph: nx.Graph, room_vps: set[str], cfg: EpisodeConfig) -> list[list[str]]:
@@ -144,5 +175,6 @@ def make_episodes(scenes_dir: str | Path, out: str | Path, cfg: EpisodeConfig | 
         for sp in SPLITS:
             atomic_write_json(tmp / f"R2R_{sp}.json", data[sp])
         tok.save(tmp / "vocab.txt")
-        atomic_write_json(tmp / "episodes.json", {"config": asdict(cfg), "scene_set": info["version"], "scenes": str(scenes_dir)})
+        atomic_write_json(tmp / "episodes.json", {"config": asdict(cfg), "scene_set": info["version"], "scenes": str(scenes_dir),
+                                                  "episode_version": EPISODE_VERSION})
     return out
