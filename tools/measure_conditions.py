@@ -8,8 +8,9 @@ viewpoint the agent reaches is rendered under the condition when first needed an
 that condition's store, which later runs reuse), then the random walk once (it does not look), and
 writes one summary: per condition its version, the metrics, the number of instructions, the wall time,
 and SR minus the default's with a paired 95% interval (the same instructions under both looks; a
-bootstrap over paths, each path's instructions resampled together, 2,000 draws, seed 0). Each evaluation's own output stays in
-``WORKDIR/eval/conditions/``; one that exists is reused, so an interrupted measurement resumes.
+bootstrap over paths, each path's instructions resampled together, 2,000 draws, seed 0). Each
+evaluation's own output stays in ``WORKDIR/eval/conditions/``; one that exists is reused, so an
+interrupted measurement resumes.
 """
 
 from __future__ import annotations

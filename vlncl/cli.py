@@ -268,9 +268,7 @@ def cmd_make_episodes(a: argparse.Namespace) -> int:
 
 
 def cmd_dataset_stats(a: argparse.Namespace) -> int:
-    from .data.stats import dataset_stats, draw_histograms, format_stats
-
-    from .data.stats import compare_language, format_compare
+    from .data.stats import compare_language, dataset_stats, draw_histograms, format_compare, format_stats
 
     out = check_own_file(a.out if a.out else Path(a.data) / "stats.png", "dataset-stats", is_png)
     st = dataset_stats(a.data)

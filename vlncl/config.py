@@ -62,7 +62,7 @@ def scenes_for(preset: Preset, workdir: str | Path, progress: bool = True, built
 def data_path(workdir: str | Path, scenes_name: str, preset: str, seed: int) -> Path:
     """Default episode folder, keyed by the scene set, the preset, the seed and the episode version.
 
-    Episodes of version 1 (before the grounded language of generator 2) kept the unversioned name.
+    Version 1 episodes keep the unversioned name they had before episodes were versioned.
     """
     from .data.episodes import EPISODE_VERSION
 
