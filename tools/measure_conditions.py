@@ -78,7 +78,15 @@ def main() -> None:
     ckpt = Path(a.checkpoint or work / "runs" / f"base-{a.preset}-seed0" / "model.pt")
     out = Path(a.out or ROOT / "results" / "conditions" / f"base-{a.preset}-{a.split}.json")
     names = a.conditions.split(",") if a.conditions else list(CONDITIONS)
-    before = json.loads(out.read_text())["conditions"] if out.is_file() else {}  # wall times of reused evaluations
+    before = {}  # wall times of reused evaluations, from this tool's own earlier summary
+    if out.exists():
+        try:
+            prev = json.loads(out.read_text())
+        except (OSError, UnicodeDecodeError, ValueError):
+            prev = None
+        if not (isinstance(prev, dict) and isinstance(prev.get("conditions"), dict) and "random_walk" in prev):
+            p.error(f"--out {out}: exists and is not a summary this tool wrote; name another file")
+        before = prev["conditions"]
     evals = work / "eval" / "conditions"
     evals.mkdir(parents=True, exist_ok=True)
     vlncl = [sys.executable, "-m", "vlncl.cli"]
