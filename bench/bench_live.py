@@ -19,7 +19,6 @@ Warm and store alternate ``--rounds`` times; the ratio of their episodes/s is th
 from __future__ import annotations
 
 import argparse
-import json
 import tempfile
 import time
 from pathlib import Path
@@ -50,13 +49,10 @@ def main() -> None:
     p.add_argument("--features", help="the store the checkpoint was trained on (its settings are the live pass's)")
     p.add_argument("--data", help="the episode folder the checkpoint was trained on")
     a = p.parse_args()
-    if a.json and Path(a.json).exists():  # only this benchmark's own figures are replaced
-        try:
-            own = "warm_vs_store" in json.loads(Path(a.json).read_text())
-        except (OSError, UnicodeDecodeError, ValueError, TypeError):
-            own = False
-        if not own:
-            p.error(f"--json {a.json}: exists and is not this benchmark's output; name another file")
+    from vlncl.io import is_json_with
+
+    if a.json and Path(a.json).exists() and not is_json_with(a.json, "warm_vs_store"):  # only its own figures are replaced
+        p.error(f"--json {a.json}: exists and is not this benchmark's output; name another file")
     tmp = Path(tempfile.mkdtemp(prefix="vlncl-bench-live-"))
     enc = Encoder("efficientnet-lite0")
     graphs = Graphs(a.scenes)

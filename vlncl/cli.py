@@ -56,6 +56,8 @@ def _compute(a: argparse.Namespace) -> str:
         raise VlnclError(f"--device {dev!r}: expected cpu, cuda, cuda:N or auto") from None
     if d.type not in ("cpu", "cuda"):
         raise VlnclError(f"--device {dev!r}: expected cpu, cuda, cuda:N or auto")
+    if d.type == "cuda" and getattr(a, "executor", "local") == "ray":
+        return str(d)  # the GPUs are the Ray workers': the cluster's resources are checked when tasks are sent
     if d.type == "cuda":
         n = torch.cuda.device_count() if torch.cuda.is_available() else 0
         if n == 0:
@@ -63,6 +65,33 @@ def _compute(a: argparse.Namespace) -> str:
         if d.index is not None and d.index >= n:
             raise VlnclError(f"--device {dev}: torch sees {n} CUDA device(s) (cuda:0..cuda:{n - 1})")
     return str(d)
+
+
+def _add_executor(p: argparse.ArgumentParser, what: str) -> None:
+    """--executor and the Ray options (README 'Running on Ray')."""
+    g = p.add_argument_group("where the work runs (README 'Running on Ray')")
+    g.add_argument("--executor", default="local", choices=["local", "ray"],
+                   help=f"local: in this process, as always (the default); ray: {what} (pip install 'vlncl[ray]')")
+    g.add_argument("--ray-address", metavar="ADDR", help="join a running Ray cluster: auto, HOST:PORT of its head, or "
+                   "ray://HOST:PORT (default: start a local Ray with this machine's CPUs, stopped at the end)")
+    g.add_argument("--ray-timeout", type=real(0.0, 3600.0, low_open=True), default=30.0,
+                   help="seconds --ray-address may take to answer before it is an error (default 30)")
+    g.add_argument("--retries", type=count(0, 100), default=3,
+                   help="how often Ray reruns a task whose worker died; it resumes from what it wrote (default 3)")
+
+
+def _check_executor(a: argparse.Namespace, ray_only: tuple[str, ...] = ()) -> None:
+    """Ray options need --executor ray; with it, Ray must be importable (else: how to install it)."""
+    if a.executor != "ray":
+        given = [f"--{k.replace('_', '-')}" for k in ("ray_address", *ray_only) if getattr(a, k, None) is not None]
+        if given:
+            raise VlnclError(f"{', '.join(given)}: only with --executor ray")
+        return
+    from .executor import check_reachable, require_ray, resolve_address
+
+    require_ray()
+    if a.ray_address:  # an address that does not answer fails now, before anything is built
+        check_reachable(resolve_address(a.ray_address), a.ray_timeout)
 
 
 def _add_condition(p: argparse.ArgumentParser, default: str | None = "default") -> None:
@@ -207,12 +236,10 @@ def cmd_render_panorama(a: argparse.Namespace) -> int:
 
 
 def cmd_render_features(a: argparse.Namespace) -> int:
-    import json
-
-    from .config import features_path, get_preset, scenes_for
-    from .features.encoders import Encoder
-    from .features.extract import render_features
-
+    _check_executor(a, ("task_viewpoints",))
+    if a.executor == "ray" and a.shard:
+        raise VlnclError("--shard: with --executor ray the viewpoints are sharded into Ray tasks for you "
+                         "(--task-viewpoints sets their size)")
     device = _compute(a)  # a bad --device fails before anything is built
     from .features.extract import parse_shard
     from .sim.conditions import get_condition
@@ -224,6 +251,17 @@ def cmd_render_features(a: argparse.Namespace) -> int:
                          "leave --vfov out")
     if a.out:
         check_out_file(a.out)
+    with _executor_session(a) as session:  # joined (or started) before anything is built
+        return _render_features(a, cond, device, session)
+
+
+def _render_features(a, cond, device, session) -> int:
+    import json
+
+    from .config import features_path, get_preset, scenes_for
+    from .features.encoders import Encoder
+    from .features.extract import render_features
+
     preset = get_preset(a.preset)
     scenes = Path(a.scenes) if a.scenes else scenes_for(preset, a.workdir, progress=not a.quiet)
     res = a.resolution or preset.resolution
@@ -235,8 +273,14 @@ def cmd_render_features(a: argparse.Namespace) -> int:
 
         out = features_path(a.workdir, list_jobs(scenes)[1], a.encoder, res, vfov, cond.name)
     enc = Encoder(a.encoder, backend=a.encoder_backend, device=device)
-    summary = render_features(scenes, out, enc, resolution=res, vfov=vfov, workers=a.workers, shard=a.shard,
-                              progress=not a.quiet, condition=cond.name)
+    if session is not None:
+        from .features.distributed import render_features_ray
+
+        summary = render_features_ray(session, scenes, out, enc, resolution=res, vfov=vfov, condition=cond.name,
+                                      task_viewpoints=a.task_viewpoints or 32, retries=a.retries, progress=not a.quiet)
+    else:
+        summary = render_features(scenes, out, enc, resolution=res, vfov=vfov, workers=a.workers, shard=a.shard,
+                                  progress=not a.quiet, condition=cond.name)
     print(json.dumps(summary))
     return 0
 
@@ -409,14 +453,9 @@ def _params_by_method(methods: list[str], params: dict) -> dict[str, dict]:
 
 
 def cmd_run_continual(a: argparse.Namespace) -> int:
-    import time
     from dataclasses import replace
 
-    from .agent.pipeline import base_checkpoint_path, base_is_complete, check_same_inputs, prepare, train_base
     from .continual import PRESET_CONTINUAL, available, get_strategy
-    from .continual.protocol import Run, run_continual
-    from .agent.trainer import load_checkpoint
-    from .report import ensure_run_plots, table_all_metrics, write_report
 
     methods = available() if a.methods == "all" else [m.strip() for m in (a.methods or a.method).split(",") if m.strip()]
     if not methods:
@@ -437,6 +476,9 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
         if a.eval_paths < 0:
             raise VlnclError(f"--eval-paths must be >= 0 (0 = all), got {a.eval_paths}")
         cfg = replace(cfg, eval_paths=a.eval_paths)
+    _check_executor(a, ("cpus_per_run", "gpus_per_run"))
+    if a.executor == "ray" and a.threads:
+        raise VlnclError("--threads: with --executor ray each run's torch threads are --cpus-per-run")
     device = _compute(a)
     _check_condition(a)
     from .continual.streams import check_stream
@@ -446,12 +488,39 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
     stream_tag = "" if a.stream == "houses" else f"-{a.stream}"
     root = check_out_dir(a.out) if a.out else Path(a.workdir) / "runs" / (
         f"cl-{a.preset}-{a.domains}{stream_tag}-{methods[0]}-seed{seeds[0]}" if single else f"cl-{a.preset}-{a.domains}{stream_tag}")
+    from contextlib import nullcontext
+
     from .continual.protocol import is_run_entry
-    from .io import refuse_foreign
+    from .io import locked, refuse_foreign
 
     # Checked before anything is built: a run folder holds only runs (one, or <method>-seed<N>/ and report/).
     refuse_foreign(root, "run-continual", is_run_entry if single else lambda p: is_run_entry(p) or (
         p.is_dir() and any(p.name.startswith(f"{m}-seed") for m in available())))
+    # A folder of several runs is the sweep's while it runs: a second sweep into it is refused at once (one
+    # run's folder is locked by the run itself, wherever it runs).
+    with nullcontext() if single else locked(root, "run-continual (a sweep)"), _executor_session(a) as session:
+        return _run_continual_sweep(a, methods, seeds, params, cfg, device, conditions, single, root, session)
+
+
+def _executor_session(a: argparse.Namespace):
+    """The Ray session of --executor ray (joined or started before anything is built), else nothing."""
+    from contextlib import nullcontext
+
+    if a.executor != "ray":
+        return nullcontext()
+    from .executor import ray_session
+
+    return ray_session(a.ray_address, a.ray_timeout, quiet=a.quiet)
+
+
+def _run_continual_sweep(a, methods, seeds, params, cfg, device, conditions, single, root, session) -> int:
+    import time
+
+    from .agent.pipeline import base_checkpoint_path, base_is_complete, check_same_inputs, prepare, train_base
+    from .agent.trainer import load_checkpoint
+    from .continual.sweep import RunSpec, run_local, run_ray
+    from .report import table_all_metrics, write_report
+
     if a.base:
         load_checkpoint(a.base)  # a bad base checkpoint fails before anything is built
     t0 = time.perf_counter()
@@ -474,26 +543,37 @@ def cmd_run_continual(a: argparse.Namespace) -> int:
     stream_inputs = {c: condition_inputs(inp, c, a.workdir, a.observations, progress=not a.quiet) for c in conditions}
     if conditions:
         timings["condition features"] = _took(t) if a.observations == "store" else "live"
+    from .executor import worker_env
+
+    ray_run = a.executor == "ray"
+    specs = [RunSpec(m, sd, a.domains, inp, str(base), cfg, str(root if single else root / f"{m}-seed{sd}"),
+                     params=params[m], device=device, observations=a.observations, stream=a.stream,
+                     stream_inputs=stream_inputs, threads=(a.cpus_per_run or 1) if ray_run else 0, env=worker_env())
+             for m in methods for sd in seeds]
     t = time.perf_counter()
-    results = []
-    for m in methods:
-        for sd in seeds:
-            out = root if single else root / f"{m}-seed{sd}"
-            run = Run(m, a.domains, inp, base, cfg, seed=sd, params=params[m], device=device, observations=a.observations,
-                      stream=a.stream, stream_inputs=stream_inputs)
-            try:
-                r = run_continual(run, out, progress=not a.quiet)
-            finally:
-                run.env.obs.close()  # live observations write what they rendered through to the store
-            ensure_run_plots(r, out)
-            results.append({**r, "_path": str(out / "results.json")})
+    if ray_run:
+        timings["ray start"] = f"{session.start_s:.1f} s"
+        gpus = a.gpus_per_run if a.gpus_per_run is not None else (1.0 if device.startswith("cuda") else 0.0)
+        results, failed = run_ray(session, specs, cpus=a.cpus_per_run or 1, gpus=gpus, retries=a.retries,
+                                  progress=not a.quiet)
+    else:
+        results, failed = run_local(specs, progress=not a.quiet)
     timings["continual"] = _took(t)
-    report = write_report(results, root / "report")
-    print(table_all_metrics(results))
+    report = write_report(results, root / "report", failed=failed) if results else None
+    if results:
+        print(table_all_metrics(results))
     print(f"\n{len(results)} run(s) in {time.perf_counter() - t0:.0f} s; results: {root}"
           f"{'/results.json' if single else '/<method>-seed<N>/results.json'}")
-    print(f"report and plots: {report} ({report.parent})")
+    if report:
+        print(f"report and plots: {report} ({report.parent})")
     print("stage timings: " + ", ".join(f"{k} {v}" for k, v in timings.items()))
+    if failed:
+        for f in failed:
+            print(f"vlncl: error: run {f['run']} ({f['out']}) failed: {_one_line(f['error'])}", file=sys.stderr)
+        print(f"vlncl: error: {len(failed)} of {len(specs)} run(s) failed" + (
+            "; the report names them" if report else "") + "; the same command again reruns them "
+            "(finished runs are kept)", file=sys.stderr)
+        return 1
     return 0
 
 
@@ -600,6 +680,9 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--shard", help="I/N: take every N-th viewpoint starting at I")
     _add_condition(f)
     _add_compute(f, "the encoder")
+    _add_executor(f, "shards of viewpoints are Ray tasks; scene files reach workers through Ray's object store")
+    f._action_groups[-1].add_argument("--task-viewpoints", type=count(1, 100000),
+                                      help="viewpoints of one scene per Ray task (default 32)")
     _add_common(f, preset=True)
     f.set_defaults(func=cmd_render_features)
 
@@ -683,6 +766,11 @@ def build_parser() -> argparse.ArgumentParser:
                     help="features from the store, or rendered when first needed and written through to it (live)")
     _add_input_paths(rc)
     _add_compute(rc)
+    _add_executor(rc, "each (method, seed) run is one Ray task")
+    g = rc._action_groups[-1]
+    g.add_argument("--cpus-per-run", type=count(1, 1024), help="CPUs each Ray task asks for, and its torch threads (default 1)")
+    g.add_argument("--gpus-per-run", type=real(0.0, 64.0), help="GPUs each Ray task asks for, a fraction to share one "
+                   "(default: 1 with --device cuda, else 0)")
     _add_common(rc, preset=True)
     rc.set_defaults(func=cmd_run_continual)
 

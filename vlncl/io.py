@@ -147,6 +147,15 @@ def check_own_file(path: str | os.PathLike, command: str, own, flag: str = "--ou
     return p
 
 
+def is_json_with(path: str | os.PathLike, key: str) -> bool:
+    """Whether ``path`` is a JSON object holding ``key`` (how a script knows an output file is its own)."""
+    try:
+        obj = json.loads(Path(path).read_text())
+    except (OSError, UnicodeDecodeError, ValueError):
+        return False
+    return isinstance(obj, dict) and key in obj
+
+
 def make_parents(path: Path) -> list[Path]:
     """``mkdir -p`` of ``path``'s parent; returns the folders it made, deepest first (to undo on failure)."""
     made = []

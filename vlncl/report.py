@@ -473,8 +473,13 @@ def check_report_out(out: str | Path) -> Path:
 
 
 @holds_lock("out", "report")
-def write_report(results: list[dict], out: str | Path) -> Path:
-    """Writes ``out/report.md`` and its PNGs for results from :func:`load_results`; returns the Markdown path."""
+def write_report(results: list[dict], out: str | Path, failed: list[dict] | None = None) -> Path:
+    """Writes ``out/report.md`` and its PNGs for results from :func:`load_results`; returns the Markdown path.
+
+    ``failed``: runs of the sweep that did not finish (``run``, ``out``, ``error``), listed first, so that a
+    table over fewer seeds than asked for says so.
+    """
+    failed = list(failed or [])
     check_comparable(results)
     out = check_report_out(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -491,6 +496,8 @@ def write_report(results: list[dict], out: str | Path) -> Path:
     n_seeds = sorted({len(v) for v in group(results).values()})
     md = [
         "# VLNCL report", "",
+        *([f"**{len(failed)} run(s) of this sweep failed and are not in the tables:**", "",
+           *[f"- `{f['run']}` (`{f['out']}`): {' '.join(str(f['error']).split())}" for f in failed], ""] if failed else []),
         f"{len(results)} run(s); seeds per method and split: {', '.join(map(str, n_seeds))}. "
         "Values are mean ± sample std over seeds (std only where there are several). "
         "ST and UT are on SR, in percentage points (the paper's definitions; see vlncl/metrics.py).", "",
@@ -514,7 +521,7 @@ def write_report(results: list[dict], out: str | Path) -> Path:
     rows = summary_rows(results)
     atomic_write_text(out / "summary.csv", _csv(rows))
     atomic_write_json(out / "summary.json", {"rows": rows, "paired": paired_rows(results),
-                                              "runs": [r["_path"] for r in results]})
+                                              "runs": [r["_path"] for r in results], "failed": failed})
     path = out / "report.md"
     atomic_write_text(path, "\n".join(md))
     return path

@@ -120,8 +120,7 @@ def render_features(
     cond = get_condition(condition)
     vfov = cond.vfov if cond.vfov is not None else vfov
     scenes_dir, out = Path(scenes_dir), Path(out)
-    if not 32 <= int(resolution) <= 1024:
-        raise VlnclError(f"resolution {resolution}: the encoder needs views of 32 to 1024 pixels (it downsamples 32 times)")
+    check_resolution(resolution)
     jobs, scene_set = list_jobs(scenes_dir)
     si, sn = parse_shard(shard)
     jobs = [j for k, j in enumerate(jobs) if k % sn == si]
@@ -221,15 +220,24 @@ def render_features(
         writer.abandon()  # a failure before any part was written leaves nothing behind (parts are kept to resume)
         raise
     bar.close()
-    seconds = time.perf_counter() - t0
+    return finish_store(writer, len(todo), len(jobs), time.perf_counter() - t0, out)
+
+
+def check_resolution(resolution: int) -> None:
+    if not 32 <= int(resolution) <= 1024:
+        raise VlnclError(f"resolution {resolution}: the encoder needs views of 32 to 1024 pixels (it downsamples 32 times)")
+
+
+def finish_store(writer: StoreWriter, rendered: int, total: int, seconds: float, out: Path) -> dict:
+    """Merge the parts into the store if every viewpoint is there; the command's summary."""
     complete = not writer.missing()
     if complete:
         writer.finish()
     return {
-        "rendered_viewpoints": len(todo),
-        "total_viewpoints": len(jobs),
+        "rendered_viewpoints": rendered,
+        "total_viewpoints": total,
         "seconds": round(seconds, 2),
-        "views_per_s": round(36 * len(todo) / seconds, 1) if todo and seconds > 0 else None,
+        "views_per_s": round(36 * rendered / seconds, 1) if rendered and seconds > 0 else None,
         "complete": complete,
         "out": str(out),
     }

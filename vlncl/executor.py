@@ -1,0 +1,195 @@
+"""Where independent jobs run: one after another in this process (``local``), or as Ray tasks (``ray``).
+
+Ray is optional (``pip install 'vlncl[ray]'``). With ``--executor ray`` and no ``--ray-address`` a local
+Ray instance is started with this machine's CPUs and stopped at the end; with an address (``auto``,
+``HOST:PORT`` of a head node, or ``ray://HOST:PORT`` of a Ray Client server) vlncl only connects: it never
+starts a cluster of its own instead, and an address that does not answer within ``--ray-timeout``
+seconds is an error.
+
+A Ray task is retried by Ray when its worker process dies (killed, out of memory, a lost node); the
+jobs vlncl gives Ray resume from what they wrote (a run's ``state.pt``; a feature store's parts), so a
+retry does not start over. An error of the job itself (a :class:`VlnclError`) is not retried: it is
+reported with the job's name.
+"""
+
+from __future__ import annotations
+
+import os
+import socket
+import time
+from contextlib import contextmanager
+from dataclasses import dataclass
+from typing import Iterator
+
+from .errors import VlnclError
+
+EXECUTORS = ("local", "ray")
+INSTALL_HINT = "pip install 'vlncl[ray]' (or: pip install -c constraints.txt 'ray[client]')"
+
+
+def require_ray():
+    """The ``ray`` module, or an error saying how to install it."""
+    try:
+        import ray
+    except ImportError:
+        raise VlnclError(f"--executor ray needs Ray, which is not installed; install it with {INSTALL_HINT}") from None
+    return ray
+
+
+def _host_port(address: str) -> tuple[str, int]:
+    text = address.split("://", 1)[1] if "://" in address else address
+    host, sep, port = text.rpartition(":")
+    if not sep or not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise VlnclError(f"--ray-address {address!r}: expected auto, HOST:PORT or ray://HOST:PORT")
+    return host.strip("[]"), int(port)
+
+
+def resolve_address(address: str) -> str:
+    """``auto`` becomes the address of the running cluster Ray itself would pick (RAY_ADDRESS, or the
+    cluster started last on this machine); anything else is checked for its form and returned."""
+    if address == "auto":
+        from ray._private.services import get_ray_address_from_environment  # what ray.init(address="auto") uses
+
+        try:
+            found = get_ray_address_from_environment("auto", None)
+        except (ConnectionError, RuntimeError) as e:
+            raise VlnclError(f"--ray-address auto: no running Ray cluster found on this machine ({e}); start one with "
+                             "'ray start --head', or give its address") from None
+        if not found or found == "auto":
+            raise VlnclError("--ray-address auto: no running Ray cluster found on this machine; start one with "
+                             "'ray start --head', or give its address")
+        return found
+    if address.startswith("ray://") or "://" not in address:
+        _host_port(address)
+        return address
+    raise VlnclError(f"--ray-address {address!r}: expected auto, HOST:PORT or ray://HOST:PORT")
+
+
+def check_reachable(address: str, timeout: float) -> None:
+    """A TCP connection to the address within ``timeout`` seconds, or an error naming it."""
+    host, port = _host_port(address)
+    t0 = time.perf_counter()
+    try:
+        with socket.create_connection((host, port), timeout=timeout):
+            pass
+    except OSError as e:
+        took = time.perf_counter() - t0
+        why = "no answer" if isinstance(e, (TimeoutError, socket.timeout)) else (e.strerror or type(e).__name__)
+        raise VlnclError(f"--ray-address {address}: cannot reach a Ray cluster there ({why} after {took:.1f} s, "
+                         f"timeout {timeout:g} s); check the address and that 'ray start --head' runs there") from None
+
+
+@dataclass
+class RaySession:
+    ray: object  # the ray module, initialised
+    start_s: float  # seconds ray.init took (Ray's start-up overhead, or the time to join)
+
+
+@contextmanager
+def ray_session(address: str | None, timeout: float = 30.0, num_cpus: int | None = None,
+                quiet: bool = False) -> Iterator["RaySession"]:
+    """Connect to a Ray cluster (or start a local one when ``address`` is None) for the ``with`` block.
+
+    A local instance is shut down at the end; a cluster we only joined is left running.
+    """
+    ray = require_ray()
+    if ray.is_initialized():  # a caller (a notebook, a test) already connected: use that session as it is
+        yield RaySession(ray, 0.0)
+        return
+    kw = dict(log_to_driver=not quiet, logging_level="WARNING" if quiet else "INFO")
+    t0 = time.perf_counter()
+    if address is None:
+        # address="local" starts a new instance even when RAY_ADDRESS names a cluster
+        ray.init(address="local", num_cpus=num_cpus or os.cpu_count() or 1, include_dashboard=False, **kw)
+    else:
+        resolved = resolve_address(address)
+        check_reachable(resolved, timeout)
+        _join(ray, address, resolved, timeout, kw)
+    try:
+        yield RaySession(ray, time.perf_counter() - t0)
+    finally:
+        ray.shutdown()
+
+
+GL_VARS = ("MUJOCO_GL", "PYOPENGL_PLATFORM")
+
+
+def worker_env() -> dict:
+    """The driver's GL backend choice, which each task applies before it renders (a remote worker's
+    environment is its own machine's; a store's settings record the backend, so a mismatch is caught)."""
+    return {k: os.environ[k] for k in GL_VARS if k in os.environ}
+
+
+def apply_worker_env(env: dict) -> None:
+    import sys
+
+    if "mujoco" not in sys.modules:  # MuJoCo reads MUJOCO_GL once, when it is first imported
+        os.environ.update(env)
+
+
+def _join(ray, address: str, resolved: str, timeout: float, kw: dict) -> None:
+    """ray.init(address=...) bounded by ``timeout`` (Ray's own retries take 20 s and more on an address that
+    accepts connections but is no Ray head, e.g. behind a proxy)."""
+    import threading
+
+    # A head started by 'ray start' turns token authentication on when it finds a token (~/.ray/auth_token),
+    # but a driver that joins (ray.init(address=...), Ray Client) sends its token only in token mode: turn
+    # it on the way Ray does for a head, unless RAY_AUTH_MODE says otherwise.
+    try:
+        from ray._private.authentication.authentication_token_setup import maybe_enable_token_auth_if_token_available
+    except ImportError:  # a Ray without token authentication
+        pass
+    else:
+        maybe_enable_token_auth_if_token_available(warn_if_disabled=False)
+    box: dict = {}
+
+    def init():
+        try:
+            ray.init(address=resolved, **kw)
+        except BaseException as e:  # handed to the waiting thread
+            box["error"] = e
+
+    import logging
+
+    def not_thread_note(record) -> bool:  # ray.init in a thread cannot set its SIGTERM handler, and says so
+        return "current thread is not the main thread" not in record.getMessage()
+
+    ray_log = logging.getLogger("ray")
+    ray_log.addFilter(not_thread_note)
+    t = threading.Thread(target=init, name="vlncl ray.init", daemon=True)
+    t.start()
+    t.join(timeout)
+    ray_log.removeFilter(not_thread_note)
+    if t.is_alive():
+        raise VlnclError(f"--ray-address {address}: no Ray cluster answered at {resolved} within {timeout:g} s "
+                         "(--ray-timeout); check the address and that 'ray start --head' runs there")
+    if "error" in box:
+        e = box["error"]
+        first = (str(e).strip().splitlines() or [""])[0]
+        raise VlnclError(f"--ray-address {address}: could not join the Ray cluster at {resolved} "
+                         f"({type(e).__name__}: {first})") from None
+
+
+def cluster_cpus(ray) -> float:
+    return float(ray.cluster_resources().get("CPU", 0.0))
+
+
+def check_resources(ray, cpus: float, gpus: float, what: str) -> None:
+    """Refuse a task that no node of the cluster could ever run (Ray would wait for it forever)."""
+    have = ray.cluster_resources()
+    if cpus > have.get("CPU", 0.0):
+        raise VlnclError(f"{what}: each task asks for {cpus:g} CPU(s), but the Ray cluster has "
+                         f"{have.get('CPU', 0.0):g} in all; lower it")
+    if gpus > 0 and gpus > have.get("GPU", 0.0):
+        raise VlnclError(f"{what}: each task asks for {gpus:g} GPU(s), but the Ray cluster has "
+                         f"{have.get('GPU', 0.0):g}; use --device cpu, or join a cluster with GPUs")
+
+
+def task_error(e: BaseException) -> str:
+    """One line for a failed task: the job's own message for an expected error, else the error's type and first line."""
+    cause = getattr(e, "cause", None)  # ray.exceptions.RayTaskError carries the task's exception
+    if isinstance(cause, VlnclError):
+        return str(cause)
+    inner = cause if cause is not None else e
+    first = (str(inner).strip().splitlines() or [""])[0]
+    return f"{type(inner).__name__}: {first}"[:500]
