@@ -17,6 +17,9 @@ A warm-up run first fills the base agent's score cache, so that every arm meets 
 wall times of the whole command, the throughput ratios (runs per second, ray over each local arm), and
 Ray's start-up overhead: ``ray.init`` of a local instance, the first trivial task, and the first task that
 imports vlncl and torch (what each new worker pays once), measured apart from the sweep.
+
+``--render-houses N`` measures render-features instead: the default set's first N houses rendered and
+encoded with ``--workers 2`` and with ``--executor ray``, in the same run, and the two stores compared.
 """
 
 from __future__ import annotations
@@ -77,18 +80,60 @@ def ray_overhead() -> dict:
             "first_task_importing_vlncl_and_torch_s": round(imp, 2), "shutdown_s": round(stop, 2)}
 
 
+def render_part(workdir: str, houses: int) -> dict:
+    """render-features of the default set's first ``houses`` houses: --workers 2 against --executor ray, same run."""
+    import h5py
+    import numpy as np
+
+    from vlncl.agent.pipeline import prepare
+
+    inp = prepare("default", workdir, progress=False)
+    tmp = Path(tempfile.mkdtemp(prefix="vlncl-bench-ray-render-"))
+    try:
+        sub = tmp / "scenes"
+        sub.mkdir()
+        ids = (inp.scenes / "scenes.txt").read_text().split()[:houses]
+        for sid in ids:
+            shutil.copytree(inp.scenes / sid, sub / sid)
+        shutil.copy(inp.scenes / "scene_set.json", sub / "scene_set.json")
+        (sub / "scenes.txt").write_text("\n".join(ids) + "\n")
+        common = ["render-features", "--scenes", str(sub), "--resolution", str(inp.resolution), "-q"]
+        walls = {"local --workers 2": _vlncl(*common, "--out", str(tmp / "local.h5"), "--workers", "2"),
+                 "ray": _vlncl(*common, "--out", str(tmp / "ray.h5"), "--executor", "ray")}
+        with h5py.File(tmp / "local.h5", "r") as a, h5py.File(tmp / "ray.h5", "r") as b:
+            keys = sorted(a.keys())
+            same_keys = keys == sorted(b.keys())
+            diff = max(float(np.abs(a[k][()].astype(np.float32) - b[k][()].astype(np.float32)).max()) for k in keys)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return {"houses": houses, "viewpoints": len(keys), "wall_s": {k: round(v, 1) for k, v in walls.items()},
+            "views_per_s": {k: round(36 * len(keys) / v, 1) for k, v in walls.items()},
+            "ray_over_local": round(walls["local --workers 2"] / walls["ray"], 2),
+            "same_viewpoints": same_keys, "max_abs_feature_difference": diff}
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--workdir", default="vlncl-work")
     p.add_argument("--runs", type=int, default=4)
     p.add_argument("--method", default="dual-sr")
     p.add_argument("--domains", type=int, default=1, help="val_unseen houses per run (default 1)")
+    p.add_argument("--render-houses", type=int, default=0,
+                   help="only the render-features part: this many default houses, --workers 2 against Ray")
     p.add_argument("--json", help="write the figures here")
     a = p.parse_args()
     from vlncl.io import is_json_with
 
     if a.json and Path(a.json).exists() and not is_json_with(a.json, "ray_over_local"):  # only its own figures are replaced
         p.error(f"--json {a.json}: exists and is not this benchmark's output; name another file")
+    if a.render_houses:
+        out = render_part(a.workdir, a.render_houses)
+        print(json.dumps(out, indent=1))
+        if a.json:
+            from vlncl.io import atomic_write_json
+
+            atomic_write_json(a.json, out)
+        return
     from vlncl.agent.pipeline import base_checkpoint_path, base_is_complete, prepare, train_base
 
     inp = prepare("default", a.workdir, progress=False)

@@ -525,8 +525,9 @@ def _run_continual_sweep(a, methods, seeds, params, cfg, device, conditions, sin
         load_checkpoint(a.base)  # a bad base checkpoint fails before anything is built
     t0 = time.perf_counter()
     timings: dict[str, str] = {}
+    # Missing feature stores (the default one, the stream's conditions') are rendered on Ray too.
     inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=0, progress=not a.quiet, timings=timings,
-                  need_features=a.observations == "store", condition=a.condition)
+                  need_features=a.observations == "store", condition=a.condition, session=session)
     base = Path(a.base) if a.base else base_checkpoint_path(a.workdir, a.preset)
     if not a.base:
         check_same_inputs(base, inp)
@@ -540,7 +541,8 @@ def _run_continual_sweep(a, methods, seeds, params, cfg, device, conditions, sin
     from .agent.pipeline import condition_inputs
 
     t = time.perf_counter()
-    stream_inputs = {c: condition_inputs(inp, c, a.workdir, a.observations, progress=not a.quiet) for c in conditions}
+    stream_inputs = {c: condition_inputs(inp, c, a.workdir, a.observations, progress=not a.quiet, session=session)
+                     for c in conditions}
     if conditions:
         timings["condition features"] = _took(t) if a.observations == "store" else "live"
     from .executor import worker_env

@@ -82,12 +82,48 @@ def check_reachable(address: str, timeout: float) -> None:
 @dataclass
 class RaySession:
     ray: object  # the ray module, initialised
-    start_s: float  # seconds ray.init took (Ray's start-up overhead, or the time to join)
+    start_s: float  # seconds ray.init took (Ray's start-up overhead, or the time to join a cluster)
+
+
+def _warm_up() -> None:
+    """What every vlncl task imports first (torch, the protocol, the store): done by each worker of a local
+    instance as soon as it is up, while the command still prepares its inputs."""
+    import torch  # noqa: F401
+
+    from .continual import protocol  # noqa: F401
+    from .features import store  # noqa: F401
+
+
+def _not_thread_note(record) -> bool:  # ray.init in a thread cannot set its SIGTERM handler, and says so
+    return "current thread is not the main thread" not in record.getMessage()
+
+
+def _in_thread(fn, name: str):
+    """Run ``fn`` in a daemon thread (Ray's note that it cannot set signal handlers there left out);
+    returns the thread and a dict that gets ``error`` if ``fn`` raised."""
+    import logging
+    import threading
+
+    box: dict = {}
+
+    def run():
+        ray_log = logging.getLogger("ray._private.worker")  # where the note is logged
+        ray_log.addFilter(_not_thread_note)
+        try:
+            fn(box)
+        except BaseException as e:  # handed to the waiting thread
+            box["error"] = e
+        finally:
+            ray_log.removeFilter(_not_thread_note)
+
+    t = threading.Thread(target=run, name=name, daemon=True)
+    t.start()
+    return t, box
 
 
 @contextmanager
 def ray_session(address: str | None, timeout: float = 30.0, num_cpus: int | None = None,
-                quiet: bool = False) -> Iterator["RaySession"]:
+                quiet: bool = False) -> Iterator[RaySession]:
     """Connect to a Ray cluster (or start a local one when ``address`` is None) for the ``with`` block.
 
     A local instance is shut down at the end; a cluster we only joined is left running.
@@ -99,14 +135,21 @@ def ray_session(address: str | None, timeout: float = 30.0, num_cpus: int | None
     kw = dict(log_to_driver=not quiet, logging_level="WARNING" if quiet else "INFO")
     t0 = time.perf_counter()
     if address is None:
-        # address="local" starts a new instance even when RAY_ADDRESS names a cluster
-        ray.init(address="local", num_cpus=num_cpus or os.cpu_count() or 1, include_dashboard=False, **kw)
+        # In this thread: Ray's processes die with the thread that started them. address="local" starts a
+        # new instance even when RAY_ADDRESS names a cluster.
+        cpus = num_cpus or os.cpu_count() or 1
+        ray.init(address="local", num_cpus=cpus, include_dashboard=False, **kw)
+        start_s = time.perf_counter() - t0
+        warm = ray.remote(num_cpus=1)(_warm_up)
+        for _ in range(cpus):  # not waited for: each worker imports torch and vlncl while the command prepares
+            warm.remote()
     else:
         resolved = resolve_address(address)
         check_reachable(resolved, timeout)
         _join(ray, address, resolved, timeout, kw)
+        start_s = time.perf_counter() - t0
     try:
-        yield RaySession(ray, time.perf_counter() - t0)
+        yield RaySession(ray, start_s)
     finally:
         ray.shutdown()
 
@@ -130,8 +173,6 @@ def apply_worker_env(env: dict) -> None:
 def _join(ray, address: str, resolved: str, timeout: float, kw: dict) -> None:
     """ray.init(address=...) bounded by ``timeout`` (Ray's own retries take 20 s and more on an address that
     accepts connections but is no Ray head, e.g. behind a proxy)."""
-    import threading
-
     # A head started by 'ray start' turns token authentication on when it finds a token (~/.ray/auth_token),
     # but a driver that joins (ray.init(address=...), Ray Client) sends its token only in token mode: turn
     # it on the way Ray does for a head, unless RAY_AUTH_MODE says otherwise.
@@ -141,25 +182,8 @@ def _join(ray, address: str, resolved: str, timeout: float, kw: dict) -> None:
         pass
     else:
         maybe_enable_token_auth_if_token_available(warn_if_disabled=False)
-    box: dict = {}
-
-    def init():
-        try:
-            ray.init(address=resolved, **kw)
-        except BaseException as e:  # handed to the waiting thread
-            box["error"] = e
-
-    import logging
-
-    def not_thread_note(record) -> bool:  # ray.init in a thread cannot set its SIGTERM handler, and says so
-        return "current thread is not the main thread" not in record.getMessage()
-
-    ray_log = logging.getLogger("ray")
-    ray_log.addFilter(not_thread_note)
-    t = threading.Thread(target=init, name="vlncl ray.init", daemon=True)
-    t.start()
+    t, box = _in_thread(lambda box: ray.init(address=resolved, **kw), "vlncl ray.init (join)")
     t.join(timeout)
-    ray_log.removeFilter(not_thread_note)
     if t.is_alive():
         raise VlnclError(f"--ray-address {address}: no Ray cluster answered at {resolved} within {timeout:g} s "
                          "(--ray-timeout); check the address and that 'ray start --head' runs there")

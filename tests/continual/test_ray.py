@@ -12,6 +12,7 @@ import subprocess
 import sys
 import time
 
+import numpy as np
 import pytest
 
 from vlncl.cli import main
@@ -41,18 +42,33 @@ def local_ray():
     ray.shutdown()
 
 
-def test_sweep_on_ray_equals_the_same_runs_one_after_another(cl_inputs, cl_base, tmp_path, capsys, local_ray):
-    names = ["finetune-seed0", "er-seed0"]
-    assert main(_args(cl_inputs, cl_base, tmp_path / "seq", "--methods", "finetune,er", "--threads", "1")) == 0
-    assert main(_args(cl_inputs, cl_base, tmp_path / "ray", "--methods", "finetune,er", "--executor", "ray")) == 0
-    assert _results(tmp_path / "ray", names) == _results(tmp_path / "seq", names)
+NAMES = ["finetune-seed0", "er-seed0"]
+SWEEP = ["--methods", "finetune,er", "--iterations", "10"]
+
+
+@pytest.fixture(scope="module")
+def one_after_another(cl_inputs, cl_base, tmp_path_factory):
+    """The two runs of SWEEP made one after another in this process, with one torch thread (as each Ray task)."""
+    root = tmp_path_factory.mktemp("sequential")
+    assert main(_args(cl_inputs, cl_base, root, *SWEEP, "--threads", "1")) == 0
+    return _results(root, NAMES)
+
+
+def test_sweep_on_ray_equals_the_same_runs_one_after_another(cl_inputs, cl_base, tmp_path, capsys, local_ray,
+                                                             one_after_another):
+    assert main(_args(cl_inputs, cl_base, tmp_path / "ray", *SWEEP, "--executor", "ray")) == 0
+    assert _results(tmp_path / "ray", NAMES) == one_after_another
     report = (tmp_path / "ray" / "report" / "report.md").read_text()
     assert "failed" not in report and report.count("seed 0, base agent") == 2
     # A finished sweep again: nothing is rerun (the results files are untouched)
-    before = {n: (tmp_path / "ray" / n / "results.json").stat().st_mtime_ns for n in names}
-    assert main(_args(cl_inputs, cl_base, tmp_path / "ray", "--methods", "finetune,er", "--executor", "ray")) == 0
-    assert {n: (tmp_path / "ray" / n / "results.json").stat().st_mtime_ns for n in names} == before
+    before = {n: (tmp_path / "ray" / n / "results.json").stat().st_mtime_ns for n in NAMES}
+    assert main(_args(cl_inputs, cl_base, tmp_path / "ray", *SWEEP, "--executor", "ray")) == 0
+    assert {n: (tmp_path / "ray" / n / "results.json").stat().st_mtime_ns for n in NAMES} == before
     assert "stage timings:" in capsys.readouterr().out
+    # One run (its folder is the run's own, locked by the run in its worker)
+    assert main(_args(cl_inputs, cl_base, tmp_path / "one", "--method", "finetune", "--iterations", "10",
+                      "--executor", "ray")) == 0
+    assert _strip(json.loads((tmp_path / "one" / "results.json").read_text())) == one_after_another["finetune-seed0"]
 
 
 def test_a_failed_run_is_named_in_the_report_and_the_others_finish(cl_inputs, cl_base, tmp_path, capsys, local_ray):
@@ -61,7 +77,7 @@ def test_a_failed_run_is_named_in_the_report_and_the_others_finish(cl_inputs, cl
     (root / "er-seed0" / "notes.txt").write_text("mine")  # not a run's file: that run refuses its folder
     rc = main(_args(cl_inputs, cl_base, root, "--methods", "finetune,er", "--executor", "ray"))
     err = capsys.readouterr().err
-    assert rc == 1
+    assert rc == 1, err
     assert "run er-seed0" in err and "notes.txt" in err and "1 of 2 run(s) failed" in err
     assert (root / "finetune-seed0" / "results.json").is_file() and not (root / "er-seed0" / "results.json").exists()
     report = (root / "report" / "report.md").read_text()
@@ -82,18 +98,16 @@ def test_a_folder_another_sweep_holds_is_refused(cl_inputs, cl_base, tmp_path, c
     assert not root.exists() or not any(root.iterdir())
 
 
-def test_a_worker_killed_mid_run_is_retried_and_the_sweep_ends_with_uninterrupted_results(cl_inputs, cl_base, tmp_path):
-    """Two runs on a 2-CPU local Ray started by the command; one worker gets SIGKILL in its second domain."""
-    names = ["finetune-seed0", "er-seed0"]
-    common = ["--methods", "finetune,er", "--iterations", "6"]
-    assert main(_args(cl_inputs, cl_base, tmp_path / "ref", *common, "--threads", "1")) == 0
+def test_a_worker_killed_mid_run_is_retried_and_the_sweep_ends_with_uninterrupted_results(cl_inputs, cl_base, tmp_path,
+                                                                                           one_after_another):
+    """The sweep on a 2-CPU local Ray that the command starts; one worker gets SIGKILL in its run's second domain."""
     out = tmp_path / "killed"
-    proc = subprocess.Popen([sys.executable, "-m", "vlncl.cli", *_args(cl_inputs, cl_base, out, *common, "--executor", "ray")],
-                            env={**os.environ, "RAY_ADDRESS": ""}, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen([sys.executable, "-m", "vlncl.cli", *_args(cl_inputs, cl_base, out, *SWEEP, "--executor", "ray")],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     log, lock = out / "er-seed0" / "log.jsonl", out / ".er-seed0.lock"
     deadline, pid = time.time() + 300, None
     while time.time() < deadline and proc.poll() is None:
-        if log.is_file() and sum(1 for _ in open(log)) >= 8 and lock.is_file():  # two iterations into domain 2
+        if log.is_file() and sum(1 for _ in open(log)) >= 12 and lock.is_file():  # two iterations into domain 2
             m = re.search(r"pid (\d+)", lock.read_text())
             if m:
                 pid = int(m[1])
@@ -104,7 +118,7 @@ def test_a_worker_killed_mid_run_is_retried_and_the_sweep_ends_with_uninterrupte
     os.kill(pid, signal.SIGKILL)
     _, err = proc.communicate(timeout=600)
     assert proc.returncode == 0, err[-3000:]
-    assert _results(out, names) == _results(tmp_path / "ref", names)
+    assert _results(out, NAMES) == one_after_another
 
 
 def test_without_ray_the_error_says_how_to_install_it(cl_inputs, cl_base, tmp_path, capsys, monkeypatch):
@@ -141,3 +155,20 @@ def test_ray_options_need_the_ray_executor(cl_inputs, cl_base, tmp_path, capsys)
         assert rc == 2 and "only with --executor ray" in capsys.readouterr().err
     rc = main(_args(cl_inputs, cl_base, tmp_path / "r", "--executor", "ray", "--threads", "2"))
     assert rc == 2 and "--cpus-per-run" in capsys.readouterr().err
+
+
+def test_a_missing_condition_store_of_a_sweep_is_rendered_on_ray(cl_inputs, tmp_path, local_ray):
+    """run-continual --stream conditions --executor ray renders the conditions' missing stores as Ray tasks."""
+    import h5py
+
+    from vlncl.agent.pipeline import condition_inputs
+    from vlncl.executor import ray_session
+
+    with ray_session(None) as session:  # joins the module's local Ray
+        night = condition_inputs(cl_inputs, "night", tmp_path, session=session, progress=False)
+    assert night.condition == "night" and night.features.parent == tmp_path / "features"
+    with h5py.File(night.features, "r") as f, h5py.File(cl_inputs.features, "r") as d:
+        assert f.attrs["complete"] and f.attrs["condition"] == "night"
+        assert sorted(f.keys()) == sorted(d.keys())
+        k = sorted(f.keys())[0]
+        assert not np.allclose(f[k][()], d[k][()])  # the same viewpoint, seen at night

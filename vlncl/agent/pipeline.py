@@ -37,10 +37,12 @@ class Inputs:
 
 def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, features: str | None = None,
             data: str | None = None, encoder: str = "efficientnet-lite0", seed: int = 0, progress: bool = True,
-            need_features: bool = True, timings: dict | None = None, condition: str | None = None) -> Inputs:
+            need_features: bool = True, timings: dict | None = None, condition: str | None = None,
+            session=None) -> Inputs:
     """Resolve (and build where missing) the scene set, the feature store and the episodes.
 
     ``timings``, if given, gets each stage's wall time ("scenes", "features", "episodes"), or "cached".
+    ``session``: a :class:`vlncl.executor.RaySession`, to render a missing store on Ray.
     ``condition`` picks the appearance condition of the default store (rendered under it if missing); a
     store given explicitly carries its own, and naming another is an error.
     """
@@ -51,7 +53,7 @@ def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, fe
             timings[stage] = wall_time(time.perf_counter() - t) if built else "cached"
 
     from ..data.episodes import EpisodeConfig, make_episodes
-    from ..features.extract import list_jobs, render_features
+    from ..features.extract import list_jobs
 
     preset = get_preset(preset_name)
     workdir = Path(workdir)
@@ -78,10 +80,7 @@ def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, fe
         condition = cond.name
     t, build = time.perf_counter(), need_features and not feats.is_file()
     if build:
-        from ..features.encoders import Encoder
-
-        render_features(sc, feats, Encoder(encoder), resolution=res, vfov=vfov, workers=2, progress=progress,
-                        condition=condition)
+        render_store(sc, feats, encoder, res, vfov, condition, progress, session)
     took("features", t, build)
     dd = Path(data) if data else data_path(workdir, sc.name, preset_name, seed)
     t, build = time.perf_counter(), not (dd / "R2R_train.json").is_file()
@@ -91,14 +90,31 @@ def prepare(preset_name: str, workdir: str | Path, scenes: str | None = None, fe
     return Inputs(sc, feats, dd, res, vfov, encoder, condition)
 
 
+def render_store(scenes: Path, out: Path, encoder: str, resolution: int, vfov: float, condition: str,
+                 progress: bool, session=None) -> None:
+    """A missing feature store, rendered here (2 render workers) or, given a Ray session, on Ray."""
+    from ..features.encoders import Encoder
+
+    if session is not None:
+        from ..features.distributed import render_features_ray
+
+        render_features_ray(session, scenes, out, Encoder(encoder), resolution=resolution, vfov=vfov,
+                            condition=condition, progress=progress)
+    else:
+        from ..features.extract import render_features
+
+        render_features(scenes, out, Encoder(encoder), resolution=resolution, vfov=vfov, workers=2, progress=progress,
+                        condition=condition)
+
+
 def condition_inputs(inp: Inputs, condition: str, workdir: str | Path, observations: str = "store",
-                     progress: bool = True) -> Inputs:
+                     progress: bool = True, session=None) -> Inputs:
     """The same scenes and episodes under another appearance condition: its features are the condition's
     store beside the default ones (``WORKDIR/features/...-<condition>-cv<version>.h5``), rendered if it is
     missing and the features come from stores (live observations fill it as they go)."""
     from dataclasses import replace
 
-    from ..features.extract import list_jobs, render_features
+    from ..features.extract import list_jobs
     from ..sim.conditions import get_condition
 
     cond = get_condition(condition)
@@ -107,10 +123,7 @@ def condition_inputs(inp: Inputs, condition: str, workdir: str | Path, observati
     vfov = cond.vfov or inp.vfov
     feats = features_path(workdir, list_jobs(inp.scenes)[1], inp.encoder, inp.resolution, vfov, cond.name)
     if observations == "store" and not feats.is_file():
-        from ..features.encoders import Encoder
-
-        render_features(inp.scenes, feats, Encoder(inp.encoder), resolution=inp.resolution, vfov=vfov, workers=2,
-                        progress=progress, condition=cond.name)
+        render_store(inp.scenes, feats, inp.encoder, inp.resolution, vfov, cond.name, progress, session)
     return replace(inp, features=feats, vfov=vfov, condition=cond.name)
 
 
