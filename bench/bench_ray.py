@@ -11,7 +11,9 @@ episode folder whose val_unseen keeps the first ``--domains`` house(s), so each 
 
 * ``local``: one after another in one process, torch's default threads (2 on 2 cores): how it runs today;
 * ``local-1-thread``: the same with ``--threads 1`` (what each Ray task uses);
-* ``ray``: ``--executor ray``, a local Ray started by the command with the machine's CPUs, 1 CPU per run.
+* ``ray``: ``--executor ray``, a local Ray started by the command with the machine's CPUs, 1 CPU per run;
+* ``processes-by-hand``: the bare alternative, one single-run command per seed (``--threads 1``), started as
+  processes by this script, as many at a time as there are CPUs.
 
 A warm-up run first fills the base agent's score cache, so that every arm meets it warm. The figures are
 wall times of the whole command, the throughput ratios (runs per second, ray over each local arm), and
@@ -38,6 +40,21 @@ from pathlib import Path
 def _vlncl(*args: str) -> float:
     t = time.perf_counter()
     subprocess.run([sys.executable, "-m", "vlncl.cli", *args], check=True, stdout=subprocess.DEVNULL)
+    return time.perf_counter() - t
+
+
+def _by_hand(commands: list[list[str]]) -> float:
+    """The commands as processes, os.cpu_count() at a time (what one would do without an executor)."""
+    t, pending, running = time.perf_counter(), list(commands), []
+    while pending or running:
+        while pending and len(running) < (os.cpu_count() or 1):
+            running.append(subprocess.Popen([sys.executable, "-m", "vlncl.cli", *pending.pop(0)], stdout=subprocess.DEVNULL))
+        for proc in list(running):
+            if proc.poll() is not None:
+                if proc.returncode:
+                    raise SystemExit(f"a run failed (exit {proc.returncode})")
+                running.remove(proc)
+        time.sleep(0.2)
     return time.perf_counter() - t
 
 
@@ -156,6 +173,10 @@ def main() -> None:
         for name, extra in arms.items():
             walls[name] = _vlncl(*common, "--seeds", str(a.runs), "--out", str(tmp / name), *extra)
             print(f"{name}: {a.runs} runs in {walls[name]:.1f} s", flush=True)
+        # The bare alternative: one single-run command per seed, started by hand as processes, CPU-count at a time.
+        walls["processes-by-hand"] = _by_hand([[*common, "--threads", "1", "--seed", str(s), "--out",
+                                                 str(tmp / "by-hand" / f"{a.method}-seed{s}")] for s in range(a.runs)])
+        print(f"processes-by-hand: {a.runs} runs in {walls['processes-by-hand']:.1f} s", flush=True)
         same = all(
             {k: v for k, v in json.loads((tmp / "ray" / f"{a.method}-seed{s}" / "results.json").read_text()).items() if k != "timing"}
             == {k: v for k, v in json.loads((tmp / "local-1-thread" / f"{a.method}-seed{s}" / "results.json").read_text()).items()
@@ -170,6 +191,8 @@ def main() -> None:
         "wall_s": {k: round(v, 1) for k, v in walls.items()},
         "ray_over_local": round(walls["local"] / walls["ray"], 2),
         "ray_over_local_1_thread": round(walls["local-1-thread"] / walls["ray"], 2),
+        "processes_by_hand_over_local_1_thread": round(walls["local-1-thread"] / walls["processes-by-hand"], 2),
+        "ray_over_processes_by_hand": round(walls["processes-by-hand"] / walls["ray"], 2),
         "ray_results_equal_local_1_thread": same,
         "ray_overhead": overhead,
     }
