@@ -70,7 +70,9 @@ def _compute(a: argparse.Namespace) -> str:
 def _add_executor(p: argparse.ArgumentParser, what: str) -> None:
     """--executor and the Ray options (README 'Running on Ray')."""
     g = p.add_argument_group("where the work runs (README 'Running on Ray')")
-    g.add_argument("--executor", default="local", choices=["local", "ray"],
+    from .executor import EXECUTORS
+
+    g.add_argument("--executor", default="local", choices=EXECUTORS,
                    help=f"local: in this process, as always (the default); ray: {what} (pip install 'vlncl[ray]')")
     g.add_argument("--ray-address", metavar="ADDR", help="join a running Ray cluster: auto, HOST:PORT of its head, or "
                    "ray://HOST:PORT (default: start a local Ray with this machine's CPUs, stopped at the end)")
@@ -274,10 +276,10 @@ def _render_features(a, cond, device, session) -> int:
         out = features_path(a.workdir, list_jobs(scenes)[1], a.encoder, res, vfov, cond.name)
     enc = Encoder(a.encoder, backend=a.encoder_backend, device=device)
     if session is not None:
-        from .features.distributed import render_features_ray
+        from .features.distributed import TASK_VIEWPOINTS, render_features_ray
 
         summary = render_features_ray(session, scenes, out, enc, resolution=res, vfov=vfov, condition=cond.name,
-                                      task_viewpoints=a.task_viewpoints or 32, retries=a.retries, progress=not a.quiet)
+                                      task_viewpoints=a.task_viewpoints or TASK_VIEWPOINTS, retries=a.retries, progress=not a.quiet)
     else:
         summary = render_features(scenes, out, enc, resolution=res, vfov=vfov, workers=a.workers, shard=a.shard,
                                   progress=not a.quiet, condition=cond.name)

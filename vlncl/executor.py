@@ -194,10 +194,6 @@ def _join(ray, address: str, resolved: str, timeout: float, kw: dict) -> None:
                          f"({type(e).__name__}: {first})") from None
 
 
-def cluster_cpus(ray) -> float:
-    return float(ray.cluster_resources().get("CPU", 0.0))
-
-
 def check_resources(ray, cpus: float, gpus: float, what: str) -> None:
     """Refuse a task that no node of the cluster could ever run (Ray would wait for it forever)."""
     have = ray.cluster_resources()

@@ -21,7 +21,7 @@ from vlncl.errors import VlnclError
 
 ray = pytest.importorskip("ray")
 
-pytestmark = pytest.mark.render
+# Not marked `render`: the Ray path is the same under either GL backend, and the EGL pass stays short.
 
 
 def _free_port() -> int:
