@@ -93,7 +93,7 @@ def _check_executor(a: argparse.Namespace, ray_only: tuple[str, ...] = ()) -> No
 
     require_ray()
     if a.ray_address:  # an address that does not answer fails now, before anything is built
-        check_reachable(resolve_address(a.ray_address), a.ray_timeout)
+        check_reachable(resolve_address(a.ray_address), a.ray_timeout, a.ray_address)
 
 
 def _add_condition(p: argparse.ArgumentParser, default: str | None = "default") -> None:

@@ -65,8 +65,9 @@ def resolve_address(address: str) -> str:
     raise VlnclError(f"--ray-address {address!r}: expected auto, HOST:PORT or ray://HOST:PORT")
 
 
-def check_reachable(address: str, timeout: float) -> None:
-    """A TCP connection to the address within ``timeout`` seconds, or an error naming it."""
+def check_reachable(address: str, timeout: float, given: str | None = None) -> None:
+    """A TCP connection to the address within ``timeout`` seconds, or an error naming it (and the
+    ``--ray-address`` it was ``given`` as, e.g. ``auto``)."""
     host, port = _host_port(address)
     t0 = time.perf_counter()
     try:
@@ -75,7 +76,8 @@ def check_reachable(address: str, timeout: float) -> None:
     except OSError as e:
         took = time.perf_counter() - t0
         why = "no answer" if isinstance(e, (TimeoutError, socket.timeout)) else (e.strerror or type(e).__name__)
-        raise VlnclError(f"--ray-address {address}: cannot reach a Ray cluster there ({why} after {took:.1f} s, "
+        named = address if given in (None, address) else f"{given} ({address})"
+        raise VlnclError(f"--ray-address {named}: cannot reach a Ray cluster there ({why} after {took:.1f} s, "
                          f"timeout {timeout:g} s); check the address and that 'ray start --head' runs there") from None
 
 
@@ -145,7 +147,7 @@ def ray_session(address: str | None, timeout: float = 30.0, num_cpus: int | None
             warm.remote()
     else:
         resolved = resolve_address(address)
-        check_reachable(resolved, timeout)
+        check_reachable(resolved, timeout, address)
         _join(ray, address, resolved, timeout, kw)
         start_s = time.perf_counter() - t0
     try:

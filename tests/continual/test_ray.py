@@ -149,6 +149,16 @@ def test_an_unreachable_or_malformed_address_fails_fast_without_starting_ray(cl_
     assert not ray.is_initialized()  # no local instance was started instead
 
 
+def test_auto_names_the_cluster_it_found_and_does_not_start_one(cl_inputs, cl_base, tmp_path, capsys, monkeypatch):
+    if ray.is_initialized():
+        ray.shutdown()
+    monkeypatch.setenv("RAY_ADDRESS", "127.0.0.1:1")  # where auto looks first: a cluster that is gone
+    rc = main(_args(cl_inputs, cl_base, tmp_path / "r", "--executor", "ray", "--ray-address", "auto"))
+    err = capsys.readouterr().err
+    assert rc == 2 and "--ray-address auto (127.0.0.1:1): cannot reach a Ray cluster there" in err, err
+    assert not ray.is_initialized() and not (tmp_path / "r").exists()
+
+
 def test_ray_options_need_the_ray_executor(cl_inputs, cl_base, tmp_path, capsys):
     for extra in (["--ray-address", "auto"], ["--cpus-per-run", "2"], ["--gpus-per-run", "0.5"]):
         rc = main(_args(cl_inputs, cl_base, tmp_path / "r", *extra))
