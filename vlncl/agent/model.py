@@ -51,6 +51,9 @@ class ModelConfig:
     # world frame the target at step 0 depends on the house's orientation, which an agent can only
     # memorise; "start" is the frame in which an instruction describes where the goal is.
     frame: str = "world"
+    # Outputs of the candidate-attribute head (vlncl.agent.attributes; 0: no head). Set by the run from
+    # weights.attr, not by hand.
+    attr_dim: int = 0
 
 
 def config_problems(cfg: ModelConfig, max_actions: int | None = None) -> list[str]:
@@ -238,6 +241,8 @@ class Navigator(nn.Module):
         self.stop_head = nn.Linear(h, 1)
         self.act_head = nn.Sequential(nn.Linear(h, h), nn.GELU(), nn.Linear(h, 1))
         self.target_head = nn.Sequential(nn.Linear(h, h), nn.GELU(), nn.Linear(h, 1))
+        if cfg.attr_dim:  # only then: checkpoints of models without it keep loading strictly
+            self.attr_head = nn.Linear(h, cfg.attr_dim)
         self.register_buffer("grid", grid_centres(cfg), persistent=False)
 
     def feature_mask(self, batch: int, generator: torch.Generator | None = None) -> torch.Tensor | None:
@@ -312,7 +317,8 @@ class Navigator(nn.Module):
         Returns:
             ``logits`` (N, 1 + C + H): stop, candidates, visited nodes (invalid ones at the dtype's minimum);
             ``hist_scores`` (N, H): the visited nodes' scores before the action mask (for the history teacher);
-            ``target_logits`` (N, grid*grid).
+            ``target_logits`` (N, grid*grid);
+            ``attr_logits`` (N, C, attr_dim), when the model has the candidate-attribute head.
         """
         t = text.take(p.get("rows"))
         N = t.sent.shape[0]
@@ -341,8 +347,11 @@ class Navigator(nn.Module):
         cand_logit = cand_logit.masked_fill(~p["cand_mask"], neg)
         hist_scores = hist_logit.masked_fill(~p["hist_mask"], neg)  # every visited node (history teacher)
         hist_logit = hist_logit.masked_fill(~(p["hist_mask"] & p["hist_action_mask"]), neg)
-        return {
+        out = {
             "logits": torch.cat([stop, cand_logit, hist_logit], dim=1),
             "hist_scores": hist_scores,
             "target_logits": self.target_head(tgt_tok * g[:, None]).squeeze(-1),
         }
+        if self.cfg.attr_dim:
+            out["attr_logits"] = self.attr_head(cand_tok)
+        return out

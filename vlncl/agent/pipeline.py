@@ -232,7 +232,7 @@ def split_overrides(sets: dict) -> tuple[dict, dict, dict]:
 
     from ..values import check_setting
 
-    derived = {"vocab_size", "feat_dim", "seed", "blind", "weights"}
+    derived = {"vocab_size", "feat_dim", "seed", "blind", "weights", "attr_dim"}
     classes = (("model", ModelConfig), ("train", TrainConfig), ("weights", LossWeights))
     known = {g: [f.name for f in fields(c) if f.name not in derived] for g, c in classes}
     defaults = {g: {f.name: f.default for f in fields(c) if f.name not in derived} for g, c in classes}
@@ -276,8 +276,11 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
                               **({"iterations": iterations} if iterations else {}), "weights": LossWeights(**w_set)})
         env = build_env(inp, observations, tcfg.max_actions)
         tok = Tokenizer.load(inp.data / "vocab.txt")
+        from .attributes import ATTRIBUTES
+
         mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim or 1280,
-                           **{**sizes["model"], **m_set, **({"frame": frame} if frame else {})})
+                           **{**sizes["model"], **m_set, **({"frame": frame} if frame else {}),
+                              **({"attr_dim": len(ATTRIBUTES)} if tcfg.weights.attr > 0 else {})})
     except (TypeError, ValueError) as e:
         raise VlnclError(f"train-base settings: {e}") from None
     from .model import config_problems
@@ -306,8 +309,13 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
     try:
         from ..data.episodes import episode_version
 
+        targets = None
+        if tcfg.weights.attr > 0:
+            from .attributes import viewpoint_targets
+
+            targets = viewpoint_targets(inp.scenes, {e["scan"] for e in eps["train"]})
         return train(mcfg, tcfg, env, tok, eps["train"], out, val={"val_seen": eps["val_seen"], "val_unseen": eps["val_unseen"]},
-                     progress=progress, device=device, episode_version=episode_version(inp.data))
+                     progress=progress, device=device, episode_version=episode_version(inp.data), attributes=targets)
     finally:
         env.obs.close()  # live observations write what they rendered through to the store
 

@@ -43,12 +43,13 @@ ANGLE = math.pi / 6
 
 @dataclass
 class LossWeights:
-    """L = il * IL + rl * RL + ht * HT + target * T."""
+    """L = il * IL + rl * RL + ht * HT + target * T (+ attr * A, the candidate-attribute auxiliary loss)."""
 
     il: float = 1.0
     rl: float = 0.5
     ht: float = 0.2
     target: float = 0.2
+    attr: float = 0.0  # > 0: predict what each candidate's viewpoint shows (vlncl.agent.attributes)
 
 
 @dataclass
@@ -110,9 +111,11 @@ class Batcher:
     rather than being rebuilt from the graph at every step.
     """
 
-    def __init__(self, env: NavEnv, feat_dim: int, device: str = "cpu"):
+    def __init__(self, env: NavEnv, feat_dim: int, device: str = "cpu", attributes: dict | None = None):
         self.env, self.D, self.device = env, feat_dim, torch.device(device)
         self._pos: dict[tuple[str, str], np.ndarray] = {}
+        # (scan, viewpoint) -> multi-hot targets of the candidate-attribute loss (vlncl.agent.attributes), or None.
+        self.attributes = attributes
 
     def position(self, scan: str, vp: str) -> np.ndarray:
         k = (scan, vp)
@@ -154,8 +157,9 @@ class Batcher:
             dec.hist_teacher = history_teacher(dec.hist, dist, goal)
         return dec
 
-    def collate(self, decs: list[Decision]) -> dict:
-        """Pad decisions into arrays (numpy): the candidates as view indices, the history as record indices (-1 = padding)."""
+    def collate(self, decs: list[Decision], attributes: bool = False) -> dict:
+        """Pad decisions into arrays (numpy): the candidates as view indices, the history as record indices (-1 = padding);
+        with ``attributes``, also ``cand_attr`` (N, C, A), the candidates' targets of the candidate-attribute loss."""
         N = len(decs)
         C = max(1, max(len(d.cands) for d in decs))
         H = max(len(d.hist) for d in decs)
@@ -187,9 +191,20 @@ class Batcher:
         vh = (idx % N_HEADINGS) * ANGLE - heading[:, None]  # (N, 36)
         ve = np.broadcast_to((idx // N_HEADINGS - 1) * ANGLE, vh.shape)
         vang = np.stack([np.sin(vh), np.cos(vh), np.sin(ve), np.cos(ve)], axis=-1).astype(np.float32)
-        return {"view_angles": vang, "cand_view": cv, "cand_angles": ca,
-                "cand_mask": cm, "hist_rec": hr, "hist_angles": ha, "hist_steps": hs, "hist_xy": hxy, "hist_mask": hm,
-                "hist_adj": hadj, "hist_action_mask": ham, "rows": np.array([d.agent for d in decs], np.int64)}
+        out = {"view_angles": vang, "cand_view": cv, "cand_angles": ca,
+               "cand_mask": cm, "hist_rec": hr, "hist_angles": ha, "hist_steps": hs, "hist_xy": hxy, "hist_mask": hm,
+               "hist_adj": hadj, "hist_action_mask": ham, "rows": np.array([d.agent for d in decs], np.int64)}
+        if attributes:
+            A = len(next(iter(self.attributes.values())))
+            cat = np.zeros((N, C, A), np.float32)
+            for i, d in enumerate(decs):
+                for k, c in enumerate(d.cands):
+                    t = self.attributes.get((d.scan, c.viewpoint))
+                    if t is None:
+                        raise KeyError(f"no attribute targets for viewpoint {c.viewpoint!r} of scan {d.scan!r}")
+                    cat[i, k] = t
+            out["cand_attr"] = cat
+        return out
 
 
 def teacher_index(state: AgentState, cands, hist, dist: Geodesic, goal: str) -> int:
@@ -231,8 +246,10 @@ STOP = "STOP"
 class _Rollout:
     """The model side of one rollout: the instruction encoded once, the panoramas projected once, the losses."""
 
-    def __init__(self, model, batcher: Batcher, states, text, fmask, frames, goals, dists, teach: bool, memo: dict | None):
+    def __init__(self, model, batcher: Batcher, states, text, fmask, frames, goals, dists, teach: bool, memo: dict | None,
+                 attributes: bool = False):
         self.model, self.batcher, self.states, self.text, self.fmask = model, batcher, states, text, fmask
+        self.attributes = attributes  # score the candidate-attribute loss
         self.memo = memo if fmask is None else None
         self.frames, self.goals, self.dists, self.teach = frames, goals, dists, teach
         self.B = len(states)
@@ -256,7 +273,7 @@ class _Rollout:
 
     def forward(self, decs: list[Decision]) -> tuple[dict, int, int]:
         """Score a list of decisions in one call of the model; returns (outputs, C, H)."""
-        a = self.batcher.collate(decs)
+        a = self.batcher.collate(decs, self.attributes)
         t = lambda x: torch.from_numpy(x).to(self.dev)  # noqa: E731
         rows = t(a["rows"])
         m = self.model
@@ -276,6 +293,8 @@ class _Rollout:
         out = m.decide(self.text, parts)
         if torch.isnan(out["logits"]).any():
             raise FloatingPointError("nan in the action logits")
+        if "cand_attr" in a:
+            out["cand_attr"], out["cand_mask"] = t(a["cand_attr"]), parts["cand_mask"]
         return out, a["cand_mask"].shape[1], a["hist_mask"].shape[1]
 
     def images(self, decs: list[Decision], rows: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
@@ -306,12 +325,19 @@ class _Rollout:
                              for d in decs], device=self.dev)
 
     def losses(self, out: dict, decs: list[Decision], C: int, cells: torch.Tensor) -> tuple:
-        """Per decision: cross-entropy to the teacher, to the history teacher, and to the target cell."""
+        """Per decision: cross-entropy to the teacher, to the history teacher, and to the target cell; and the
+        candidate-attribute loss (binary cross-entropy over the real candidates' attributes; zeros without it)."""
         rows = torch.tensor([d.agent for d in decs], device=self.dev)
         ce = F.cross_entropy(out["logits"], self.teacher_targets(decs, C), reduction="none")
         hce = F.cross_entropy(out["hist_scores"], torch.tensor([d.hist_teacher for d in decs], device=self.dev), reduction="none")
         tce = F.cross_entropy(out["target_logits"], cells[rows], reduction="none")
-        return ce, hce, tce
+        if "attr_logits" in out and "cand_attr" in out:
+            bce = F.binary_cross_entropy_with_logits(out["attr_logits"], out["cand_attr"], reduction="none").mean(-1)
+            m = out["cand_mask"].to(bce.dtype)
+            ace = (bce * m).sum(1) / m.sum(1).clamp(min=1)
+        else:
+            ace = torch.zeros_like(ce)
+        return ce, hce, tce, ace
 
     def step_logits(self, out: dict, decs: list[Decision], C: int, H: int) -> list:
         """Per step: the (B, 1 + C + H) logits (rows of finished agents at the minimum), action keys, active flags."""
@@ -401,7 +427,11 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
     frames = [float(e["heading"]) if start else None for e in episodes]
     goals = [e["path"][-1] for e in episodes]
     teach = mode != "greedy"
-    run = _Rollout(model, batcher, states, text, fmask, frames, goals, dists, teach, memo)
+    w = weights or LossWeights()
+    # The candidate-attribute loss joins when it is weighted and the batcher has its targets. It is the
+    # teacher-forced rollout's (the reference path's candidates), as IL is.
+    aux = mode == "teacher" and w.attr > 0 and batcher.attributes is not None
+    run = _Rollout(model, batcher, states, text, fmask, frames, goals, dists, teach, memo, aux)
     cells = None
     if teach:
         cells, grid = [], model.grid.cpu()
@@ -409,7 +439,7 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
             pos = batcher.position
             cells.append(target_cell(grid, pos(s.scan, s.trajectory[0])[:2], pos(s.scan, goals[b])[:2], heading=frames[b]))
         cells = torch.tensor(cells, device=dev)
-    per_rec: list[tuple] = []  # (ce, hce, tce, steps, agents) per model call
+    per_rec: list[tuple] = []  # (ce, hce, tce, ace, decisions) per model call
     logps, rewards, alive, steps_out = [], [], [], []
     if mode == "teacher":
         decs: list[Decision] = []
@@ -472,18 +502,17 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
         return result
     zero = torch.zeros((), device=dev)
     if per_rec:
-        ce, hce, tce = (torch.cat([r[i] for r in per_rec]) for i in range(3))
-        decs_all = [d for r in per_rec for d in r[3]]
+        ce, hce, tce, ace = (torch.cat([r[i] for r in per_rec]) for i in range(4))
+        decs_all = [d for r in per_rec for d in r[4]]
         steps = torch.tensor([d.step for d in decs_all], device=dev)
         agents = torch.tensor([d.agent for d in decs_all], device=dev)
-        IL, HT, T = _per_step_mean(ce, steps), _per_step_mean(hce, steps), _per_step_mean(tce, steps)
+        IL, HT, T, A = (_per_step_mean(x, steps) for x in (ce, hce, tce, ace))
         ce_sum = torch.zeros(B, device=dev).index_add_(0, agents, ce.detach())
         ce_n = torch.zeros(B, device=dev).index_add_(0, agents, torch.ones_like(ce))
     else:
-        IL = HT = T = zero
+        IL = HT = T = A = zero
         ce_sum = ce_n = torch.zeros(B, device=dev)
     result["episode_ce"] = (ce_sum / ce_n.clamp(min=1)).cpu()
-    w = weights or LossWeights()
     if mode == "sample" and logps:
         R = torch.stack(rewards)  # (T, B)
         M = torch.stack(alive)
@@ -500,6 +529,8 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
         result["losses"] = {"rl": IL, "ht": HT, "target": T}
         result["loss"] = w.rl * IL + w.ht * HT + w.target * T
     else:
-        result["losses"] = {"il": IL, "ht": HT, "target": T}
+        result["losses"] = {"il": IL, "ht": HT, "target": T, **({"attr": A} if aux else {})}
         result["loss"] = w.il * IL + w.ht * HT + w.target * T
+        if aux:
+            result["loss"] = result["loss"] + w.attr * A
     return result

@@ -158,8 +158,10 @@ def model_config(path, state: dict) -> ModelConfig:
     for k, v in saved.items():
         default = known[k] if k != "vocab_size" else 1
         out[k] = check_setting(k, v, default, f"{path}: model_config")
-        if isinstance(v, (int, float)) and not isinstance(v, bool) and k not in ("dropout", "feat_dropout") and not v > 0:
+        if isinstance(v, (int, float)) and not isinstance(v, bool) and k not in ("dropout", "feat_dropout", "attr_dim") and not v > 0:
             raise VlnclError(f"{path}: model_config {k}={v!r}: expected a number above 0")
+        if k == "attr_dim" and v < 0:
+            raise VlnclError(f"{path}: model_config attr_dim={v!r}: expected 0 (no attribute head) or more")
     cfg = ModelConfig(**out)
     problems = config_problems(cfg, state.get("train_config", {}).get("max_actions"))
     if problems:
@@ -362,11 +364,13 @@ class IterationLoss(torch.nn.Module):
 
 def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps: list[dict], out: Path,
           val: dict[str, list[dict]] | None = None, progress: bool = True, log_path: Path | None = None,
-          stop_after: int | None = None, device: str = "cpu", episode_version: int | None = None) -> dict:
+          stop_after: int | None = None, device: str = "cpu", episode_version: int | None = None,
+          attributes: dict | None = None) -> dict:
     """Train (or resume) the navigator; writes ``out`` (the checkpoint) and a JSONL log beside it.
 
     ``episode_version``: the version of the episodes' generator (recorded, and checked when resuming);
-    by default the current generator's, for episodes made by this code.
+    by default the current generator's, for episodes made by this code. ``attributes``: the targets of the
+    candidate-attribute loss (:func:`vlncl.agent.attributes.viewpoint_targets`), needed when ``cfg.weights.attr > 0``.
 
     Args:
         stop_after: stop after this many iterations of this call (to test resuming).
@@ -401,7 +405,9 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
     if world > 1:
         step_loss = torch.nn.parallel.DistributedDataParallel(step_loss, find_unused_parameters=True,
                                                               device_ids=[dev.index] if dev.type == "cuda" else None)
-    batcher = Batcher(env, model_cfg.feat_dim, str(dev))
+    if cfg.weights.attr > 0 and (attributes is None or not model_cfg.attr_dim):
+        raise VlnclError("weights.attr > 0 needs the candidate-attribute targets and a model with attr_dim > 0")
+    batcher = Batcher(env, model_cfg.feat_dim, str(dev), attributes if cfg.weights.attr > 0 else None)
     items = instructions_of(train_eps)
     dists = {s: Geodesic(env.graphs[s]) for s in sorted({it["scan"] for it in items})}
     log_path = log_path or out.with_suffix(".jsonl")

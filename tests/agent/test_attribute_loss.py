@@ -1,0 +1,109 @@
+"""The candidate-attribute auxiliary loss: its targets agree with the instructions' claims, it trains, it is off by default."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from vlncl.agent.attributes import ATTRIBUTES, scene_targets, viewpoint_targets
+from vlncl.agent.pipeline import train_base
+from vlncl.agent.trainer import load_checkpoint
+from vlncl.cli import main
+from vlncl.data.episodes import SPLITS, EpisodeConfig, make_episodes
+
+AT = {a: i for i, a in enumerate(ATTRIBUTES)}
+
+
+def _scans(tiny_dir):
+    return (tiny_dir / "scenes.txt").read_text().split()
+
+
+def test_targets_name_what_each_viewpoint_sees(tiny_dir):
+    """Room types and object categories from scene.json: a room viewpoint sees its own room, a doorway both."""
+    for scan in _scans(tiny_dir):
+        scene = json.loads((tiny_dir / scan / "scene.json").read_text())
+        types = {r["id"]: r["type"] for r in scene["rooms"]}
+        cats = {}
+        for o in scene["objects"]:
+            cats.setdefault(o["room"], set()).add(f"object:{o['category']}")
+        doors = {d["id"]: d["rooms"] for d in scene.get("doors", [])}
+        t = scene_targets(tiny_dir / scan)
+        assert set(t) == {v["id"] for v in scene["viewpoints"]}
+        for v in scene["viewpoints"]:
+            rooms = doors[v["door"]] if "door" in v else [v["room"]]
+            on = {ATTRIBUTES[i] for i in np.flatnonzero(t[v["id"]])}
+            assert {a for a in on if a.startswith("room:")} == {f"room:{types[r]}" for r in rooms}, (scan, v["id"])
+            assert {a for a in on if a.startswith("object:")} == set().union(*(cats.get(r, set()) for r in rooms))
+            assert len([a for a in on if a.startswith("floor:")]) <= len(rooms)
+
+
+def test_targets_hold_what_the_instructions_say(tiny_dir, tmp_path):
+    """Every colour, floor and wall claim of version-4 episodes is on in the targets of its room's viewpoints.
+
+    The claims come from the episode generator and are truth-tested against the geometry in
+    tests/data/test_language.py, so this checks the targets by another path than their own code.
+    """
+    cfg = EpisodeConfig(train_per_scene=30, val_seen_per_scene=6, unseen_per_scene=20, min_edges=3, min_length=4.0,
+                        instructions_per_path=3, version=4)
+    data = make_episodes(tiny_dir, tmp_path / "data", cfg, progress=False)
+    targets = viewpoint_targets(tiny_dir, _scans(tiny_dir))
+    scenes = {s: json.loads((tiny_dir / s / "scene.json").read_text()) for s in _scans(tiny_dir)}
+    checked = {"colour": 0, "floor": 0, "walls": 0}
+    for sp in SPLITS:
+        for e in json.loads((data / f"R2R_{sp}.json").read_text()):
+            sc = scenes[e["scan"]]
+            room_of = {o["id"]: o["room"] for o in sc["objects"]}
+            in_room = lambda r: [v["id"] for v in sc["viewpoints"] if v["room"] == r and "door" not in v]  # noqa: E731
+            for claims in e["grounding"]:
+                for c in claims:
+                    if c["kind"] == "object" and "colour" in c:
+                        want, room, kind = f"colour:{c['colour']}", room_of[c["object"]], "colour"
+                    elif c["kind"] == "floor":
+                        want, room, kind = f"floor:{c['material']}", c["room"], "floor"
+                    elif c["kind"] == "walls":
+                        want, room, kind = f"walls:{c['colour']}", c["room"], "walls"
+                    else:
+                        continue
+                    for vp in in_room(room):
+                        assert targets[(e["scan"], vp)][AT[want]] == 1.0, (e["scan"], vp, c)
+                    checked[kind] += 1
+    assert min(checked.values()) > 0, checked  # every kind occurred
+
+
+def test_the_loss_trains_and_is_off_by_default(cl_inputs, tmp_path):
+    """With weights.attr the model gets the head, logs the loss and lowers it; without, neither."""
+    ck = tmp_path / "attr" / "model.pt"
+    train_base(cl_inputs, "tiny", ck, iterations=40, progress=False,
+               sets={"weights.attr": 1.0, "train.eval_every": 10**9, "train.lr": 3e-3})
+    st = load_checkpoint(ck)
+    assert st["model_config"]["attr_dim"] == len(ATTRIBUTES)
+    assert st["model"]["attr_head.weight"].shape == (len(ATTRIBUTES), st["model_config"]["hidden"])
+    log = [json.loads(x) for x in ck.with_suffix(".jsonl").read_text().splitlines()]
+    a = [r["loss/attr"] for r in log]
+    assert len(a) == 40 and np.mean(a[-5:]) < 0.6 * np.mean(a[:5]), (a[:5], a[-5:])
+    plain = tmp_path / "plain" / "model.pt"
+    train_base(cl_inputs, "tiny", plain, iterations=2, progress=False, sets={"train.eval_every": 10**9})
+    st = load_checkpoint(plain)
+    assert st["model_config"]["attr_dim"] == 0 and not any(k.startswith("attr_head") for k in st["model"])
+    assert all("loss/attr" not in json.loads(x) for x in plain.with_suffix(".jsonl").read_text().splitlines())
+
+
+@pytest.mark.parametrize("setting,message", [("weights.attr=-1", "--set weights.attr=-1: expected a number of at least 0"),
+                                             ("model.attr_dim=5", "--set model.attr_dim: is not a setting")])
+def test_bad_attribute_settings(tmp_path, capsys, cl_inputs, setting, message):
+    inp = cl_inputs
+    argv = ["train-base", "--preset", "tiny", "--scenes", str(inp.scenes), "--features", str(inp.features),
+            "--data", str(inp.data), "--out", str(tmp_path / "run" / "model.pt"), "--iterations", "1", "-q", "--set", setting]
+    assert main(argv) == 2
+    assert message in capsys.readouterr().err
+    assert not (tmp_path / "run" / "model.pt").exists()
+
+
+def test_a_scene_without_its_files_is_named(tmp_path):
+    (tmp_path / "s0").mkdir()
+    from vlncl.errors import VlnclError
+
+    with pytest.raises(VlnclError, match=r"s0/scene.json: not found; the candidate-attribute loss"):
+        scene_targets(tmp_path / "s0")
