@@ -31,6 +31,14 @@ def _isolated_cache(tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
+def tiny_v3_dir(tmp_path_factory) -> Path:
+    """The tiny houses of generator 3 (tiny-v3: the tiny set's seeds with 17 more kinds of objects), built once."""
+    from vlncl.scenes.sets import build_set
+
+    return build_set("tiny-v3", tmp_path_factory.mktemp("scenes") / "tiny-v3", workers=2, progress=False)
+
+
+@pytest.fixture(scope="session")
 def encoder():
     from vlncl.features.encoders import Encoder
 

@@ -14,4 +14,25 @@ def committed_scene_dirs() -> list[Path]:
     for listing in sorted(ASSETS.glob("*/scenes.txt")):
         out += [listing.parent / sid for sid in listing.read_text().split()]
     return out
+
+
 TINY_RES = 32  # view size of the test feature store (tests/conftest.py tiny_store)
+
+
+def two_rooms_mesh(up: str = "z"):
+    """A two-room mesh (trimesh): an 8 x 4 m floor, 2.6 m walls, and a middle wall at x = 4 with a 1 m door at y in [1.5, 2.5]."""
+    import numpy as np
+    import trimesh
+
+    B = trimesh.creation.box
+    parts = [B([8, 4, 0.1], trimesh.transformations.translation_matrix([4, 2, -0.05]))]
+    for center, size in [([4, -0.05, 1.3], [8.2, 0.1, 2.6]), ([4, 4.05, 1.3], [8.2, 0.1, 2.6]),
+                         ([-0.05, 2, 1.3], [0.1, 4, 2.6]), ([8.05, 2, 1.3], [0.1, 4, 2.6]),
+                         ([4, 0.75, 1.3], [0.1, 1.5, 2.6]), ([4, 3.25, 1.3], [0.1, 1.5, 2.6]),
+                         ([4, 2, 2.35], [0.1, 1.0, 0.5]),   # lintel over the door
+                         ([2, 2, 0.4], [0.8, 0.8, 0.8])]:  # a box of furniture in the first room
+        parts.append(B(size, trimesh.transformations.translation_matrix(center)))
+    m = trimesh.util.concatenate(parts)
+    if up == "y":
+        m.apply_transform(trimesh.transformations.rotation_matrix(-np.pi / 2, [1, 0, 0]))
+    return m

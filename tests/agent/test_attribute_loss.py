@@ -6,6 +6,7 @@ import json
 
 import numpy as np
 import pytest
+import torch
 
 from vlncl.agent.attributes import ATTRIBUTES, scene_targets, viewpoint_targets
 from vlncl.agent.pipeline import train_base
@@ -37,6 +38,62 @@ def test_targets_name_what_each_viewpoint_sees(tiny_dir):
             assert {a for a in on if a.startswith("room:")} == {f"room:{types[r]}" for r in rooms}, (scan, v["id"])
             assert {a for a in on if a.startswith("object:")} == set().union(*(cats.get(r, set()) for r in rooms))
             assert len([a for a in on if a.startswith("floor:")]) <= len(rooms)
+
+
+def test_targets_are_the_rendered_attributes(tiny_dir):
+    """Floors, wall paints and object colours: exactly those scene_attributes reads from the compiled scene."""
+    from vlncl.data.attributes import scene_attributes
+
+    for scan in _scans(tiny_dir):
+        scene = json.loads((tiny_dir / scan / "scene.json").read_text())
+        attrs = scene_attributes(tiny_dir / scan, scene)
+        t = scene_targets(tiny_dir / scan)
+        for v in scene["viewpoints"]:
+            if "door" in v:
+                continue
+            r = v["room"]
+            want = {f"floor:{attrs['floors'][r]}", f"walls:{attrs['walls'][r]}"} & set(AT)
+            want |= {f"colour:{attrs['objects'][o['id']]}" for o in scene["objects"] if o["room"] == r} & set(AT)
+            on = {ATTRIBUTES[i] for i in np.flatnonzero(t[v["id"]])}
+            assert {a for a in on if a.split(":")[0] in ("floor", "walls", "colour")} == want, (scan, v["id"])
+
+
+def test_each_candidate_gets_its_own_targets_and_padding_counts_for_nothing(cl_inputs, tiny_dir):
+    from vlncl.agent.model import ModelConfig, Navigator
+    from vlncl.agent.pipeline import build_env
+    from vlncl.agent.rollout import Batcher, _Rollout
+    from vlncl.data.r2r import load_episodes
+    from vlncl.metrics import Geodesic
+
+    env = build_env(cl_inputs)
+    targets = viewpoint_targets(tiny_dir, _scans(tiny_dir))
+    batcher = Batcher(env, env.obs.dim, attributes=targets)
+    torch.manual_seed(0)
+    model = Navigator(ModelConfig(vocab_size=50, feat_dim=env.obs.dim, hidden=32, heads=4, text_layers=1,
+                                  cross_layers=1, attr_dim=len(ATTRIBUTES))).eval()
+    eps = load_episodes(cl_inputs.data / "R2R_train.json", env.graphs)[:6]
+    states = env.reset(eps)
+    text = model.encode_text(torch.randint(4, 50, (len(eps), 12)))
+    dists = {s.scan: Geodesic(env.graphs[s.scan]) for s in states}
+    run = _Rollout(model, batcher, states, text, None, [None] * len(eps), [e["path"][-1] for e in eps], dists, True, None,
+                   attributes=True)
+    decs = run.decisions(0)
+    a = batcher.collate(decs, True)
+    C = a["cand_mask"].shape[1]
+    assert C > 1 and (~a["cand_mask"]).any()  # some rows are padded
+    for i, d in enumerate(decs):
+        for k in range(C):
+            want = targets[(d.scan, d.cands[k].viewpoint)] if k < len(d.cands) else np.zeros(len(ATTRIBUTES))
+            assert np.array_equal(a["cand_attr"][i, k], want)
+    out, C, _ = run.forward(decs)
+    cells = torch.zeros(len(eps), dtype=torch.long)
+    ace = run.losses(out, decs, C, cells)[3]
+    assert torch.isfinite(ace).all() and (ace > 0).all()
+    pad = ~out["cand_mask"]
+    moved = {**out, "attr_logits": out["attr_logits"] + 50.0 * pad[..., None]}  # padded candidates' logits change
+    assert torch.allclose(run.losses(moved, decs, C, cells)[3], ace)
+    none = {**out, "cand_mask": torch.zeros_like(out["cand_mask"])}  # a decision without candidates adds 0
+    assert run.losses(none, decs, C, cells)[3].abs().max() == 0
 
 
 def test_targets_hold_what_the_instructions_say(tiny_dir, tmp_path):
@@ -107,3 +164,16 @@ def test_a_scene_without_its_files_is_named(tmp_path):
 
     with pytest.raises(VlnclError, match=r"s0/scene.json: not found; the candidate-attribute loss"):
         scene_targets(tmp_path / "s0")
+
+
+def test_a_scene_from_a_users_mesh_is_refused(tmp_path):
+    """A mesh scene has no room types, paints or objects: the loss would only learn zeros there, so it is refused."""
+    from helpers import two_rooms_mesh
+    from vlncl.errors import VlnclError
+    from vlncl.scenes import build_from_mesh
+
+    f = tmp_path / "rooms.obj"
+    two_rooms_mesh().export(f)
+    d = build_from_mesh(f, "myscan", tmp_path / "out")
+    with pytest.raises(VlnclError, match="has nothing to predict there"):
+        scene_targets(d)

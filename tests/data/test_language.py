@@ -18,10 +18,14 @@ from vlncl.data.language import OBJECT_NOUNS, OBJECT_SIZE, ROOM_NOUNS, ROOM_SIZE
 from truth import check_episode
 
 
-@pytest.fixture(scope="module", params=[2, 3, 4], ids=["v2", "v3", "v4"])
+@pytest.fixture(scope="module", params=[(2, "tiny"), (3, "tiny"), (4, "tiny"), (4, "tiny-v3")],
+                ids=["v2", "v3", "v4", "v4-tiny-v3"])
 def v2(request, tmp_path_factory, tiny_dir):
-    """Episodes of version 2, of version 3 (the same claims in version 3's words) and of version 4 (more claims)."""
-    version = request.param
+    """Episodes of version 2, of version 3 (the same claims in version 3's words) and of version 4 (more claims);
+    and version 4 on tiny-v3, whose houses hold generator 3's 17 more kinds of objects."""
+    version, scene_set = request.param
+    if scene_set != "tiny":
+        tiny_dir = request.getfixturevalue("tiny_v3_dir")
     # The tiny preset's sizes, with more paths and instructions so that the rarer claims (doors passed,
     # distances, ordinals, openings) occur in it too.
     cfg = EpisodeConfig(train_per_scene=60, val_seen_per_scene=12, unseen_per_scene=40, min_edges=3, min_length=4.0,
@@ -56,7 +60,9 @@ def test_each_version_is_frozen(v2):
     was made; regenerate a line only together with a version bump."""
     out = v2[0]
     version = episode_version(out)
-    sums = {f"v{version} R2R_{sp}.json": hashlib.sha256((out / f"R2R_{sp}.json").read_bytes()).hexdigest() for sp in SPLITS}
+    scene_set = json.loads((out / "episodes.json").read_text()).get("scene_set", "tiny-v2")
+    prefix = "" if scene_set == "tiny-v2" else f"{scene_set} "
+    sums = {f"{prefix}v{version} R2R_{sp}.json": hashlib.sha256((out / f"R2R_{sp}.json").read_bytes()).hexdigest() for sp in SPLITS}
     recorded = dict(line.rsplit(" ", 1) for line in GOLDEN.read_text().splitlines() if line.strip())
     assert {k: recorded.get(k) for k in sums} == sums, "\n".join(f"{k} {v}" for k, v in sums.items())
 
@@ -99,10 +105,19 @@ def test_every_v2_instruction_is_true_and_every_claim_kind_occurs(v2):
     sizes = Counter(c["size"] for c in claims if c["kind"] == "object" and "size" in c)
     feet = Counter(c["value"] for c in claims if c["kind"] == "distance" and c.get("unit") == "feet")
     shapes = Counter(c["shape"] for c in claims if c["kind"] == "room_shape")
-    if version >= 4:
-        assert len(sizes) >= 4 and len(feet) >= 3 and set(shapes) == {"long", "square"}, (sizes, feet, shapes)
+    g3 = json.loads((out / "episodes.json").read_text())["scene_set"] == "tiny-v3"
+    if version >= 4:  # (a distance in feet is rare: tiny-v3's own paths give one value)
+        assert len(sizes) >= 4 and len(feet) >= (1 if g3 else 3) and set(shapes) == {"long", "square"}, (sizes, feet, shapes)
     else:
         assert not sizes and not feet and not shapes
+    if g3:  # generator 3's kinds are said, as landmarks, stops and rooms' contents
+        from vlncl.scenes.catalogue_v3 import NEW_CATEGORIES
+
+        cat = {(sid, o["id"]): o["category"] for sid, sc in scenes.items() for o in sc["objects"]}
+        said = Counter(cat[(e["scan"], c["object"])] for e in eps for cs in e["grounding"] for c in cs if "object" in c)
+        said.update(c["category"] for c in claims if c["kind"] == "room_has")
+        new = {k: v for k, v in said.items() if k in NEW_CATEGORIES}
+        assert len(new) >= 8 and sum(new.values()) > 100, new
 
 
 def _first(eps, pred):

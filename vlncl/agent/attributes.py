@@ -20,16 +20,14 @@ import numpy as np
 
 from ..errors import VlnclError
 
-FLOORS = ("wooden", "carpeted", "tiled", "stone")
-
-
 def attribute_names() -> tuple[str, ...]:
     """The fixed attribute vocabulary (the head's outputs, in order); independent of the scene set."""
-    from ..data.attributes import COLOURS
+    from ..data.attributes import COLOURS, FLOOR_WORDS
     from ..data.language import OBJECT_NOUNS
     from ..scenes.layout import ROOM_TYPES
 
-    return (tuple(f"room:{t}" for t in ROOM_TYPES) + tuple(f"floor:{m}" for m in FLOORS)
+    floors = tuple(dict.fromkeys(FLOOR_WORDS.values()))
+    return (tuple(f"room:{t}" for t in ROOM_TYPES) + tuple(f"floor:{m}" for m in floors)
             + tuple(f"walls:{c}" for c in (*COLOURS, "tiled")) + tuple(f"colour:{c}" for c in COLOURS)
             + tuple(f"object:{c}" for c in sorted(OBJECT_NOUNS)))
 
@@ -62,6 +60,9 @@ def scene_targets(scene_dir: str | Path) -> dict[str, np.ndarray]:
             if n in at:  # an unnamed colour or an unknown floor says nothing
                 v[at[n]] = 1.0
         per_room[rid] = v
+    if not any(v.any() for v in per_room.values()):  # a scene made from a user's mesh has no room types or objects
+        raise VlnclError(f"{scene_dir / 'scene.json'}: none of its rooms has a known type, floor, wall paint or "
+                         "object, so the candidate-attribute loss (weights.attr > 0) has nothing to predict there")
     return {vp: np.maximum.reduce([per_room[r] for r in idx.visible_rooms(vp)]) for vp in idx.vp_room}
 
 

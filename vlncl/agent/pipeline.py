@@ -299,6 +299,11 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
     from .trainer import read_log
 
     read_log(out.with_suffix(".jsonl"))  # a foreign log beside it is refused before anything is written
+    targets = None
+    if tcfg.weights.attr > 0:  # read (and refused, for scenes without the attributes) before anything is written
+        from .attributes import viewpoint_targets
+
+        targets = viewpoint_targets(inp.scenes, {e["scan"] for e in eps["train"]})
     out.parent.mkdir(parents=True, exist_ok=True)
     import os
 
@@ -309,11 +314,6 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
     try:
         from ..data.episodes import episode_version
 
-        targets = None
-        if tcfg.weights.attr > 0:
-            from .attributes import viewpoint_targets
-
-            targets = viewpoint_targets(inp.scenes, {e["scan"] for e in eps["train"]})
         return train(mcfg, tcfg, env, tok, eps["train"], out, val={"val_seen": eps["val_seen"], "val_unseen": eps["val_unseen"]},
                      progress=progress, device=device, episode_version=episode_version(inp.data), attributes=targets)
     finally:

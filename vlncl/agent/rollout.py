@@ -35,6 +35,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from ..errors import VlnclError
 from ..metrics import Geodesic
 from .env import N_HEADINGS, AgentState, NavEnv
 
@@ -201,7 +202,7 @@ class Batcher:
                 for k, c in enumerate(d.cands):
                     t = self.attributes.get((d.scan, c.viewpoint))
                     if t is None:
-                        raise KeyError(f"no attribute targets for viewpoint {c.viewpoint!r} of scan {d.scan!r}")
+                        raise VlnclError(f"no candidate-attribute targets for viewpoint {c.viewpoint!r} of scan {d.scan!r}")
                     cat[i, k] = t
             out["cand_attr"] = cat
         return out

@@ -138,7 +138,9 @@ def load_checkpoint(path: Path, mcfg: ModelConfig | None = None) -> dict:
         saved = {**defaults, **state.get("model_config", {})}
         diff = [f"{k}: checkpoint {saved.get(k)!r}, expected {v!r}" for k, v in asdict(mcfg).items() if saved.get(k) != v]
         if diff:
-            raise VlnclError(f"{path}: made with another model config ({'; '.join(diff)})")
+            hint = ("; attr_dim follows weights.attr, so resume with the weights.attr the run began with"
+                    if any(d.startswith("attr_dim:") for d in diff) else "")
+            raise VlnclError(f"{path}: made with another model config ({'; '.join(diff)}){hint}")
     return state
 
 
@@ -160,8 +162,6 @@ def model_config(path, state: dict) -> ModelConfig:
         out[k] = check_setting(k, v, default, f"{path}: model_config")
         if isinstance(v, (int, float)) and not isinstance(v, bool) and k not in ("dropout", "feat_dropout", "attr_dim") and not v > 0:
             raise VlnclError(f"{path}: model_config {k}={v!r}: expected a number above 0")
-        if k == "attr_dim" and v < 0:
-            raise VlnclError(f"{path}: model_config attr_dim={v!r}: expected 0 (no attribute head) or more")
     cfg = ModelConfig(**out)
     problems = config_problems(cfg, state.get("train_config", {}).get("max_actions"))
     if problems:

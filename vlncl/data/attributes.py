@@ -138,7 +138,10 @@ def object_colours(model, object_ids) -> dict[str, str | None]:
 # Parts worth naming (the last word of a geom's name, digits dropped) -> how an instruction says them.
 PART_NOUNS = {"duvet": "duvet", "pillow": "pillows", "sheet": "sheets", "cushion": "cushions", "shade": "shade",
               "pot": "pot", "bloom": "flowers", "leaves": "leaves", "curtain": "curtain", "seat": "seat",
-              "vase": "vase", "coat": "coats", "book": "books", "canvas": "canvas", "top": "top", "door": "doors"}
+              "vase": "vase", "coat": "coats", "book": "books", "canvas": "canvas", "top": "top", "door": "doors",
+              # generator 3's parts (no earlier piece has a part of these names)
+              "towel": "towel", "bowl": "bowl", "clothes": "clothes", "face": "face", "mantel": "mantel",
+              "drawer": "drawers"}
 
 
 def part_colours(model, object_ids) -> dict[str, dict[str, str]]:

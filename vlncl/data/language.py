@@ -69,6 +69,14 @@ OBJECT_NOUNS = {
     "sink": ["sink", "washbasin"], "sofa": ["sofa", "couch"], "stove": ["stove", "cooker", "oven"],
     "toilet": ["toilet"], "tv_stand": ["tv stand", "television stand"], "wardrobe": ["wardrobe", "closet"],
     "washing_machine": ["washing machine", "washer"],
+    # Generator 3's kinds (tiny-v3, default-v4); no scene of an earlier set holds one.
+    "bench": ["bench", "hall bench"], "dishwasher": ["dishwasher"], "dresser": ["dresser", "chest of drawers"],
+    "dryer": ["dryer", "tumble dryer"], "filing_cabinet": ["filing cabinet", "file cabinet"],
+    "fireplace": ["fireplace", "hearth"], "laundry_basket": ["laundry basket", "hamper"],
+    "mirror": ["mirror", "wall mirror"], "ottoman": ["ottoman", "footstool"], "piano": ["piano", "upright piano"],
+    "radiator": ["radiator", "heater"], "shoe_rack": ["shoe rack", "shoe shelf"], "side_table": ["end table", "lamp table"],
+    "sideboard": ["sideboard", "buffet"], "towel_rail": ["towel rail", "towel rack"],
+    "trash_can": ["trash can", "bin", "wastebasket"], "wall_clock": ["clock", "wall clock"],
 }
 ROOM_NOUNS = {
     "bedroom": ["bedroom"], "bathroom": ["bathroom", "washroom", "restroom"],
@@ -236,7 +244,15 @@ LEX3 = LEX2.extended(
         "stove": ["range", "hob", "cooktop", "stovetop"], "toilet": ["loo", "lavatory", "wc"],
         "tv_stand": ["tv cabinet", "media console", "tv unit", "entertainment unit", "tv bench"],
         "wardrobe": ["armoire", "clothes cupboard", "clothes closet"],
-        "washing_machine": ["laundry machine", "clothes washer"]},
+        "washing_machine": ["laundry machine", "clothes washer"],
+        "bench": ["entryway bench", "seating bench"], "dishwasher": ["dish washer", "dishwashing machine"],
+        "dresser": ["chest", "bureau"], "dryer": ["clothes dryer", "drying machine"],
+        "filing_cabinet": ["file drawers", "filing drawers"], "fireplace": ["mantelpiece", "fire surround"],
+        "laundry_basket": ["laundry hamper", "clothes basket"], "mirror": ["looking glass"],
+        "ottoman": ["pouf", "footrest"], "piano": ["keyboard instrument"], "radiator": ["heating unit"],
+        "shoe_rack": ["shoe stand", "shoe storage"], "side_table": ["occasional table", "accent table"],
+        "sideboard": ["credenza", "buffet cabinet"], "towel_rail": ["towel bar", "towel holder"],
+        "trash_can": ["garbage can", "rubbish bin", "waste bin"], "wall_clock": ["timepiece"]},
     rooms={"living_room": ["den", "front room", "tv room"], "bedroom": ["guest room", "sleeping room"],
            "kitchen": ["cooking area"], "dining_room": ["eating area", "dining space"],
            "hallway": ["walkway"], "office": ["work room", "office space"],
@@ -376,7 +392,8 @@ def wall_gaps(idx: SceneIndex, oid: str) -> list[tuple[float, np.ndarray]]:
 
 def placement(idx: SceneIndex, oid: str) -> str | None:
     """'corner' (against two walls that meet), 'wall' (against one), 'middle' (clear of every wall) or None."""
-    if idx.objects[oid]["category"] in ("picture", "rug", "shelf"):  # on a wall or the floor by nature
+    if idx.objects[oid]["category"] in ("picture", "rug", "shelf", "mirror", "wall_clock", "towel_rail", "radiator"):
+        # on a wall or the floor by nature
         return None
     gaps = wall_gaps(idx, oid)
     near = [d for g, d in gaps if g <= WALL_GAP]

@@ -451,6 +451,23 @@ ROOM_FURNITURE_V2: dict[str, list[tuple[str, str, float]]] = {
                 ("plant", "corner", 0.5), ("rug", "center", 0.4), ("picture", "wall", 0.5), ("lamp", "corner", 0.2)],
 }
 
+# Generator 3 (tiny-v3, default-v4): generator 2's rooms, and after their pieces (so that "beside:0" and the
+# like still name the same anchors) 17 more kinds of things (vlncl.scenes.catalogue_v3), none of them required.
+ADDED_V3: dict[str, list[tuple[str, str, float]]] = {
+    "bedroom": [("dresser", "wall", 0.5), ("mirror", "wall", 0.4), ("radiator", "wall", 0.3), ("wall_clock", "wall", 0.15)],
+    "living_room": [("side_table", "beside:0", 0.6), ("fireplace", "wall", 0.35), ("ottoman", "wall", 0.3),
+                    ("piano", "wall", 0.15), ("wall_clock", "wall", 0.3), ("radiator", "wall", 0.3)],
+    "kitchen": [("dishwasher", "wall", 0.5), ("trash_can", "corner", 0.6), ("wall_clock", "wall", 0.35)],
+    "dining_room": [("sideboard", "wall", 0.6), ("wall_clock", "wall", 0.25), ("radiator", "wall", 0.3)],
+    "bathroom": [("mirror", "wall", 0.8), ("towel_rail", "wall", 0.7), ("laundry_basket", "corner", 0.4),
+                 ("trash_can", "corner", 0.3)],
+    "office": [("filing_cabinet", "wall", 0.6), ("wall_clock", "wall", 0.3), ("trash_can", "corner", 0.4),
+               ("radiator", "wall", 0.3)],
+    "laundry_room": [("dryer", "beside:0", 0.7), ("laundry_basket", "corner", 0.6)],
+    "hallway": [("bench", "wall", 0.4), ("shoe_rack", "wall", 0.4), ("mirror", "wall", 0.4), ("radiator", "wall", 0.25)],
+}
+ROOM_FURNITURE_V3 = {room: ROOM_FURNITURE_V2[room] + ADDED_V3.get(room, []) for room in ROOM_FURNITURE_V2}
+
 # What a complete room of each type holds (generator 2): scene.json categories, for the tests and checks.
 REQUIRED_CATEGORIES: dict[str, tuple[str, ...]] = {
     "bedroom": ("bed",), "living_room": ("sofa",), "kitchen": ("fridge", "stove", "sink"),
@@ -464,6 +481,13 @@ def catalogue_v2() -> dict[str, Callable[[np.random.Generator], Piece]]:
     from .catalogue_v2 import REPLACED
 
     return {**CATALOGUE, **REPLACED}
+
+
+def catalogue_v3() -> dict[str, Callable[[np.random.Generator], Piece]]:
+    """Generator 3's catalogue: generator 2's and the new kinds of :mod:`.catalogue_v3`."""
+    from .catalogue_v3 import CATALOGUE_V3
+
+    return {**catalogue_v2(), **CATALOGUE_V3}
 
 
 class NoFit(Exception):
@@ -561,7 +585,8 @@ def furnish_room(house: House, room: Room, rng: np.random.Generator, generator: 
     keepout = _door_keepout(house, room)
     placed: list[Placed] = []
     anchors: dict[int, Placed | None] = {}
-    table = ROOM_FURNITURE if generator == 1 else ROOM_FURNITURE_V2
+    table = ROOM_FURNITURE if generator == 1 else ROOM_FURNITURE_V2 if generator == 2 else ROOM_FURNITURE_V3
+    catalogue = CATALOGUE if generator == 1 else catalogue_v2() if generator == 2 else catalogue_v3()
 
     def overlaps(p: Placed, q: Placed) -> bool:
         if q.piece.walkable:
@@ -657,7 +682,7 @@ def furnish_room(house: House, room: Room, rng: np.random.Generator, generator: 
                 c.required = required
             placed += chairs
             continue
-        piece = (CATALOGUE if generator == 1 else catalogue_v2())[name](rng)
+        piece = catalogue[name](rng)
         got = None
         for _ in range(40):
             side, t, jitter, dist = 0, 0.0, (0.0, 0.0), 0.0

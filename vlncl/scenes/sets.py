@@ -104,6 +104,11 @@ register(SceneSet("tiny", "tiny-v2", 5, (2, 2, 1), rooms=(4, 5), area_scale=0.85
 # (a house whose required furniture does not fit its first floor plan gets another plan, so it may differ).
 register(SceneSet("default", "default-v3", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house", split_pool=40,
                   generator=2))
+# Generator 3: the same seeds, sizes and splits with 17 more kinds of furniture and decor (mirrors, dressers,
+# fireplaces, clocks, radiators...; vlncl.scenes.catalogue_v3), for a richer language. Not the default yet.
+register(SceneSet("tiny-v3", "tiny-v3", 5, (2, 2, 1), rooms=(4, 5), area_scale=0.85, prefix="tiny", generator=3))
+register(SceneSet("default-v4", "default-v4", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house",
+                  split_pool=40, generator=3))
 # The earlier versions, kept buildable (generator 1, byte-identical) to reproduce their published results.
 # tiny-v1: the first test set. default-v2 = v1's 40 houses (same houses, val/test split and episodes) plus 24
 # more training houses: trained on v1's 24, the base agent reached 29.9 SR on val_unseen; on v2's 48, 35.9
