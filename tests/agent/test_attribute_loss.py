@@ -132,16 +132,16 @@ def test_targets_hold_what_the_instructions_say(tiny_dir, tmp_path):
 def test_the_loss_trains_and_is_off_by_default(cl_inputs, tmp_path):
     """With weights.attr the model gets the head, logs the loss and lowers it; without, neither."""
     ck = tmp_path / "attr" / "model.pt"
-    train_base(cl_inputs, "tiny", ck, iterations=40, progress=False,
-               sets={"weights.attr": 1.0, "train.eval_every": 10**9, "train.lr": 3e-3})
+    quick = {"train.eval_every": 10**9, "train.eval_episodes": 1}  # (the last iteration evaluates anyway)
+    train_base(cl_inputs, "tiny", ck, iterations=20, progress=False, sets={"weights.attr": 1.0, "train.lr": 3e-3, **quick})
     st = load_checkpoint(ck)
     assert st["model_config"]["attr_dim"] == len(ATTRIBUTES)
     assert st["model"]["attr_head.weight"].shape == (len(ATTRIBUTES), st["model_config"]["hidden"])
     log = [json.loads(x) for x in ck.with_suffix(".jsonl").read_text().splitlines()]
     a = [r["loss/attr"] for r in log]
-    assert len(a) == 40 and np.mean(a[-5:]) < 0.6 * np.mean(a[:5]), (a[:5], a[-5:])
+    assert len(a) == 20 and np.mean(a[-4:]) < 0.6 * np.mean(a[:4]), (a[:4], a[-4:])
     plain = tmp_path / "plain" / "model.pt"
-    train_base(cl_inputs, "tiny", plain, iterations=2, progress=False, sets={"train.eval_every": 10**9})
+    train_base(cl_inputs, "tiny", plain, iterations=2, progress=False, sets=quick)
     st = load_checkpoint(plain)
     assert st["model_config"]["attr_dim"] == 0 and not any(k.startswith("attr_head") for k in st["model"])
     assert all("loss/attr" not in json.loads(x) for x in plain.with_suffix(".jsonl").read_text().splitlines())

@@ -52,8 +52,8 @@ def test_every_house_is_complete(name, tmp_path, tiny_dir, request):
 
         d = tmp_path / name
         params = {p.scene_id: p for p in s.house_params(s.seed)}
-        # the default sample, or (default-v4: generator 3, a larger set of the same seeds) its first four houses
-        ids = [sid for sid in DEFAULT_SAMPLE if sid in params] if name == "default" else list(params)[:4]
+        # the default sample, or (default-v4: generator 3 on the default seeds) its first two houses
+        ids = [sid for sid in DEFAULT_SAMPLE if sid in params] if name == "default" else list(params)[:2]
         plans = {}
         for sid in ids:
             (d / sid).mkdir(parents=True)

@@ -1,0 +1,117 @@
+#!/usr/bin/env python
+"""Benchmark: training s/iteration of the base agent under torch thread counts and OpenMP wait policies.
+
+    python bench/bench_threads.py --scenes SCENES --features FEATURES.h5 --data DATA [--preset default]
+                                  [--iterations 30] [--out bench/results/speed/threads.json]
+
+Each setting trains a fresh model of the preset (seed 0) in its own process: 3 untimed warm-up
+iterations, then ``--iterations`` timed ones, no evaluation. The settings: 1 torch thread; 2 threads
+with OpenMP's default wait policy, with ``OMP_WAIT_POLICY=PASSIVE`` (waiting threads sleep at once)
+and with ``ACTIVE`` (they spin); and two 1-thread trainings side by side (their combined throughput).
+Every setting runs the same iterations of the same model, so their times compare; the ratios are
+against 2 threads with the default policy, which is what ``vlncl train-base`` uses on a 2-core machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+SETTINGS = [
+    ("2 threads, default wait policy", 2, None),
+    ("1 thread", 1, None),
+    ("2 threads, OMP_WAIT_POLICY=PASSIVE", 2, "PASSIVE"),
+    ("2 threads, OMP_WAIT_POLICY=ACTIVE", 2, "ACTIVE"),
+]
+
+
+def child(a) -> None:
+    """Train in this process and print {"seconds": ..., "iterations": ...} of the timed part."""
+    import torch
+
+    torch.set_num_threads(a.threads)
+    from vlncl.agent.model import ModelConfig
+    from vlncl.agent.pipeline import PRESET_TRAIN, build_env, prepare
+    from vlncl.agent.trainer import TrainConfig, train
+    from vlncl.data.r2r import load_episodes
+    from vlncl.data.tokenizer import Tokenizer
+
+    inp = prepare(a.preset, a.workdir, a.scenes, a.features, a.data, progress=False)
+    env = build_env(inp)
+    tok = Tokenizer.load(inp.data / "vocab.txt")
+    sizes = PRESET_TRAIN[a.preset]
+    mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim, **sizes["model"])
+    eps = load_episodes(inp.data / "R2R_train.json", env.graphs)
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "model.pt"
+        base = {**sizes["train"], "seed": 0, "ckpt_every": 10**9}
+        train(mcfg, TrainConfig(**{**base, "iterations": 3}), env, tok, eps, out, progress=False)  # warm-up
+        r = train(mcfg, TrainConfig(**{**base, "iterations": 3 + a.iterations}), env, tok, eps, out, progress=False)
+    print(json.dumps({"seconds": r["seconds"], "iterations": a.iterations}))
+
+
+def run_child(a, threads: int, policy: str | None) -> subprocess.Popen:
+    env = {**os.environ, "OMP_NUM_THREADS": str(threads)}
+    env.pop("OMP_WAIT_POLICY", None)
+    if policy:
+        env["OMP_WAIT_POLICY"] = policy
+    argv = [sys.executable, __file__, "--child", "--threads", str(threads), "--scenes", a.scenes, "--features", a.features,
+            "--data", a.data, "--preset", a.preset, "--workdir", a.workdir, "--iterations", str(a.iterations)]
+    return subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, text=True)
+
+
+def result(p: subprocess.Popen) -> dict:
+    out, _ = p.communicate()
+    if p.returncode != 0:
+        raise SystemExit(f"a benchmark process failed (exit {p.returncode})")
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--scenes", required=True)
+    ap.add_argument("--features", required=True)
+    ap.add_argument("--data", required=True)
+    ap.add_argument("--preset", default="default")
+    ap.add_argument("--workdir", default="vlncl-work")
+    ap.add_argument("--iterations", type=int, default=30)
+    ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    ap.add_argument("--out")
+    a = ap.parse_args()
+    if a.child:
+        child(a)
+        return 0
+    rows = []
+    for name, threads, policy in SETTINGS:
+        r = result(run_child(a, threads, policy))
+        rows.append({"setting": name, "s_per_iteration": round(r["seconds"] / r["iterations"], 4)})
+        print(f"{name:40s} {rows[-1]['s_per_iteration']:.3f} s/iteration", flush=True)
+    t0 = time.perf_counter()
+    pair = [run_child(a, 1, None) for _ in range(2)]
+    rs = [result(p) for p in pair]
+    rows.append({"setting": "two 1-thread trainings side by side (per iteration of either)",
+                 "s_per_iteration": round(max(r["seconds"] for r in rs) / (2 * a.iterations), 4),
+                 "each_s_per_iteration": [round(r["seconds"] / r["iterations"], 4) for r in rs],
+                 "wall_s": round(time.perf_counter() - t0, 1)})
+    print(f"{rows[-1]['setting']:40s} {rows[-1]['s_per_iteration']:.3f} s/iteration", flush=True)
+    ref = rows[0]["s_per_iteration"]
+    for r in rows:
+        r["speed_vs_2_threads_default"] = round(ref / r["s_per_iteration"], 3)
+    report = {"preset": a.preset, "data": a.data, "iterations": a.iterations, "cpus": os.cpu_count(), "rows": rows}
+    print(json.dumps(report, indent=1))
+    if a.out:
+        from vlncl.io import atomic_write_json
+
+        atomic_write_json(Path(a.out), report)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
