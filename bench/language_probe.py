@@ -5,7 +5,7 @@
                                    --data DATA [--preset default] [--workdir vlncl-work] [--split val_unseen]
                                    [--out bench/results/language/probe.json]
 
-For the split's instructions that say a colour or a material word (episode version 2), each such word is
+For the split's instructions that say a colour or a material word (episode versions 2 to 4), each such word is
 swapped for another word of its kind (colours for colours, floor materials for floor materials; seeded),
 and the agent is scored on the original and on the swapped instructions (the paths and everything else
 unchanged). The SR drop is what the attribute words were worth to it. With ``--blind-checkpoint`` the
