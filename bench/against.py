@@ -38,12 +38,19 @@ def worktree(rev: str):
             d.rmdir()
 
 
-def run_side(script: str, tree: Path | None, args: list[str]) -> dict:
-    """Run ``script --worker ARGS`` with ``tree``'s vlncl (None: this checkout's); its last stdout line is JSON."""
+def run_side(script: str, tree: Path | None, args: list[str], procs: int = 1) -> dict:
+    """Run ``script --worker ARGS`` with ``tree``'s vlncl (None: this checkout's); its last stdout line is JSON.
+
+    ``procs`` > 1 runs it as that many DDP ranks of one torch thread each (``torchrun --standalone``; the
+    script's rank 0 prints the JSON), as ``vlncl train-base --procs`` trains."""
     env = dict(os.environ)
+    launch = []
+    if procs > 1:
+        launch = ["-m", "torch.distributed.run", "--standalone", f"--nproc_per_node={procs}"]
+        env["OMP_NUM_THREADS"], env["TORCH_CPP_LOG_LEVEL"] = "1", "ERROR"
     path = str(tree if tree is not None else ROOT)
     env["PYTHONPATH"] = path + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
-    p = subprocess.run([sys.executable, script, "--worker", *args], env=env, capture_output=True, text=True)
+    p = subprocess.run([sys.executable, *launch, script, "--worker", *args], env=env, capture_output=True, text=True)
     if p.returncode:
         sys.stderr.write(p.stderr[-4000:])
         raise SystemExit(f"{script} ({'this checkout' if tree is None else tree}) failed with {p.returncode}")
@@ -53,11 +60,14 @@ def run_side(script: str, tree: Path | None, args: list[str]) -> dict:
     return out
 
 
-def compare(script: str, rev: str, args: list[str], rounds: int = 2) -> tuple[list[dict], list[dict]]:
-    """Alternate this checkout and ``rev`` ``rounds`` times; returns (this checkout's runs, rev's runs)."""
+def compare(script: str, rev: str, args: list[str], rounds: int = 2, mine_args: list[str] | None = None,
+            mine_procs: int = 1) -> tuple[list[dict], list[dict]]:
+    """Alternate this checkout and ``rev`` ``rounds`` times; returns (this checkout's runs, rev's runs).
+
+    ``mine_args`` (default ``args``) and ``mine_procs`` are this checkout's, where it runs in another way."""
     mine, theirs = [], []
     with worktree(rev) as tree:
         for _ in range(rounds):
             theirs.append(run_side(script, tree, args))
-            mine.append(run_side(script, None, args))
+            mine.append(run_side(script, None, args if mine_args is None else mine_args, mine_procs))
     return mine, theirs

@@ -2,7 +2,7 @@
 """Benchmark: training iterations/s and evaluation episodes/s of the base agent, optionally against another commit.
 
     python bench/bench_agent.py [--preset default] [--workdir vlncl-work] [--iterations 20] [--eval-episodes 192]
-                                [--against HEAD~1 [--rounds 2]] [--threads N] [--profile]
+                                [--against HEAD~1 [--rounds 2]] [--threads N] [--procs N] [--profile]
 
 Training: ``--iterations`` optimiser steps of a fresh model on the preset's train
 episodes (after 3 untimed warm-up steps, which fill the feature memo for both
@@ -13,6 +13,9 @@ model's are shorter). Evaluation: greedy rollouts of the preset's base checkpoin
 first ``--eval-episodes`` val_unseen instructions; its SR is printed too, and
 must agree between the two sides. ``--against REV`` runs the same measurement
 with REV's ``vlncl`` in the same run, alternating, and prints the ratios.
+``--procs N`` trains this checkout's side as N DDP ranks of one thread each, as ``vlncl train-base``
+does by default on a multi-core CPU (the ``--against`` side runs as ``--threads`` says; evaluation
+is one process either way).
 ``--profile`` breaks one run's time into the parts of a training iteration and
 an evaluation batch (cProfile, cumulative time of the named functions).
 """
@@ -21,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import tempfile
 import time
@@ -60,6 +64,7 @@ def measure(a) -> dict:
     from vlncl.agent.trainer import TrainConfig, evaluate, load_checkpoint, train
 
     env, tok, sizes, mcfg, eps, base = _setup(a)
+    rank = int(os.environ.get("RANK", "0"))
     cfg = lambda n: TrainConfig(**{**sizes["train"], "iterations": n, "eval_every": 10**9, "ckpt_every": 10**9})  # noqa: E731
     with tempfile.TemporaryDirectory() as d:
         train(mcfg, cfg(3), env, tok, eps["train"], Path(d) / "warm.pt", progress=False)
@@ -78,6 +83,8 @@ def measure(a) -> dict:
         train(ModelConfig(**st["model_config"]), cfg(done + a.iterations), env, tok, eps["train"], Path(d) / "ck.pt",
               progress=False)
         trained_s = time.perf_counter() - t
+    if rank != 0:  # under --procs, rank 0 evaluates and reports
+        return {}
     model = Navigator(ModelConfig(**st["model_config"]))
     model.load_state_dict(st["model"])
     batcher = Batcher(env, model.cfg.feat_dim)
@@ -165,25 +172,30 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=0, help="torch threads (0: torch's default)")
     ap.add_argument("--against", help="also measure this commit, alternating with this checkout, and print the ratios")
     ap.add_argument("--rounds", type=int, default=2)
+    ap.add_argument("--procs", type=int, default=1, help="this checkout trains as N DDP ranks of one thread each")
     ap.add_argument("--profile", action="store_true")
     ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     a = ap.parse_args()
     if a.profile:
         return profile(a)
     if a.worker or not a.against:
-        print(json.dumps(measure(a)))
+        r = measure(a)
+        if r:
+            print(json.dumps(r))
         return
     from against import commit_of, compare
 
     args = [f"--preset={a.preset}", f"--workdir={Path(a.workdir).resolve()}", f"--iterations={a.iterations}",
             f"--eval-episodes={a.eval_episodes}", f"--threads={a.threads}"]
-    mine, theirs = compare(__file__, a.against, args, a.rounds)
+    mine_args = [*args[:-1], "--threads=1"] if a.procs > 1 else None
+    mine, theirs = compare(__file__, a.against, args, a.rounds, mine_args, a.procs)
     best = lambda rows, k, f: f(r[k] for r in rows)  # noqa: E731
     tr_new, tr_old = best(mine, "train_s_per_it", min), best(theirs, "train_s_per_it", min)
     tt_new, tt_old = best(mine, "trained_s_per_it", min), best(theirs, "trained_s_per_it", min)
     ev_new, ev_old = best(mine, "eval_episodes_per_s", max), best(theirs, "eval_episodes_per_s", max)
     print(json.dumps({"this": mine, a.against: theirs}))
-    print(f"\n{a.preset} preset, torch threads {mine[0]['threads']}, best of {a.rounds} alternating rounds; "
+    how = f"{a.procs} processes of 1 torch thread" if a.procs > 1 else f"torch threads {mine[0]['threads']}"
+    print(f"\n{a.preset} preset, this: {how}, {a.against}: torch threads {theirs[0]['threads']}; best of {a.rounds} alternating rounds; "
           f"{a.against} = {commit_of(a.against)}, this = {commit_of('HEAD')}{' + changes' if _dirty() else ''}")
     print(f"| measure | {a.against} | this | ratio |\n|---|---|---|---|")
     print(f"| training s / iteration, a fresh model (iterations 4-{3 + a.iterations}) | {tr_old:.3f} | {tr_new:.3f} | {tr_old / tr_new:.2f}x |")

@@ -17,17 +17,20 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-SETTINGS = [
-    ("2 threads, default wait policy", 2, None),
-    ("1 thread", 1, None),
-    ("2 threads, OMP_WAIT_POLICY=PASSIVE", 2, "PASSIVE"),
-    ("2 threads, OMP_WAIT_POLICY=ACTIVE", 2, "ACTIVE"),
+SETTINGS = [  # (name, torch threads per process, OMP_WAIT_POLICY, processes under torchrun)
+    ("2 threads, default wait policy", 2, None, 1),
+    ("1 thread", 1, None, 1),
+    ("2 threads, OMP_WAIT_POLICY=PASSIVE", 2, "PASSIVE", 1),
+    ("2 threads, OMP_WAIT_POLICY=ACTIVE", 2, "ACTIVE", 1),
+    ("torchrun, 2 ranks of 1 thread (each half the batch)", 1, None, 2),
+    ("torchrun, 2 ranks of 1 thread, OMP_WAIT_POLICY=ACTIVE", 1, "ACTIVE", 2),
 ]
 
 
@@ -48,26 +51,34 @@ def child(a) -> None:
     sizes = PRESET_TRAIN[a.preset]
     mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim, **sizes["model"])
     eps = load_episodes(inp.data / "R2R_train.json", env.graphs)
-    with tempfile.TemporaryDirectory() as tmp:
-        out = Path(tmp) / "model.pt"
-        base = {**sizes["train"], "seed": 0, "ckpt_every": 10**9}
-        train(mcfg, TrainConfig(**{**base, "iterations": 3}), env, tok, eps, out, progress=False)  # warm-up
-        r = train(mcfg, TrainConfig(**{**base, "iterations": 3 + a.iterations}), env, tok, eps, out, progress=False)
-    print(json.dumps({"seconds": r["seconds"], "iterations": a.iterations}))
+    out = Path(a.scratch) / "model.pt"  # the parent's scratch folder: under torchrun rank 0 writes it and every rank resumes
+    base = {**sizes["train"], "seed": 0, "ckpt_every": 10**9}
+    train(mcfg, TrainConfig(**{**base, "iterations": 3}), env, tok, eps, out, progress=False)  # warm-up
+    if torch.distributed.is_initialized():
+        torch.distributed.barrier()  # rank 0's checkpoint is written before any rank resumes from it
+    r = train(mcfg, TrainConfig(**{**base, "iterations": 3 + a.iterations}), env, tok, eps, out, progress=False)
+    if int(os.environ.get("RANK", "0")) == 0:
+        print(json.dumps({"seconds": r["seconds"], "iterations": a.iterations}), flush=True)
 
 
-def run_child(a, threads: int, policy: str | None) -> subprocess.Popen:
+def run_child(a, threads: int, policy: str | None, ranks: int = 1) -> subprocess.Popen:
     env = {**os.environ, "OMP_NUM_THREADS": str(threads)}
     env.pop("OMP_WAIT_POLICY", None)
     if policy:
         env["OMP_WAIT_POLICY"] = policy
-    argv = [sys.executable, __file__, "--child", "--threads", str(threads), "--scenes", a.scenes, "--features", a.features,
-            "--data", a.data, "--preset", a.preset, "--workdir", a.workdir, "--iterations", str(a.iterations)]
-    return subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, text=True)
+    launch = [sys.executable, "-m", "torch.distributed.run", "--standalone", f"--nproc_per_node={ranks}"] if ranks > 1 else [sys.executable]
+    scratch = tempfile.mkdtemp(prefix="bench-threads-", dir=a.workdir)
+    argv = [*launch, __file__, "--child", "--threads", str(threads), "--scenes", a.scenes, "--features", a.features,
+            "--data", a.data, "--preset", a.preset, "--workdir", a.workdir, "--iterations", str(a.iterations),
+            "--scratch", scratch]
+    p = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE, text=True)
+    p.scratch = scratch
+    return p
 
 
 def result(p: subprocess.Popen) -> dict:
     out, _ = p.communicate()
+    shutil.rmtree(p.scratch, ignore_errors=True)
     if p.returncode != 0:
         raise SystemExit(f"a benchmark process failed (exit {p.returncode})")
     return json.loads(out.strip().splitlines()[-1])
@@ -83,16 +94,24 @@ def main() -> int:
     ap.add_argument("--iterations", type=int, default=30)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    ap.add_argument("--scratch", help=argparse.SUPPRESS)
+    ap.add_argument("--only", help="comma-separated indices of SETTINGS to run (default: all, then the side-by-side pair)")
     ap.add_argument("--out")
     a = ap.parse_args()
     if a.child:
         child(a)
         return 0
     rows = []
-    for name, threads, policy in SETTINGS:
-        r = result(run_child(a, threads, policy))
+    only = set(a.only.split(",")) if a.only else None
+    for i, (name, threads, policy, ranks) in enumerate(SETTINGS):
+        if only is not None and str(i) not in only:
+            continue
+        r = result(run_child(a, threads, policy, ranks))
         rows.append({"setting": name, "s_per_iteration": round(r["seconds"] / r["iterations"], 4)})
         print(f"{name:40s} {rows[-1]['s_per_iteration']:.3f} s/iteration", flush=True)
+    if only is not None:
+        print(json.dumps(rows, indent=1))
+        return 0
     t0 = time.perf_counter()
     pair = [run_child(a, 1, None) for _ in range(2)]
     rs = [result(p) for p in pair]

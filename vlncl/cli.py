@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import logging
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -38,7 +39,7 @@ def _add_compute(p: argparse.ArgumentParser, what: str = "the model") -> None:
     p.add_argument("--device", default="auto", help=f"torch device for {what}: cpu, cuda, cuda:N, or auto "
                    "(cuda when torch sees one, else cpu; the default)")
     p.add_argument("--threads", type=count(0), default=0, help="torch threads in this process (default 0: torch's "
-                   "default, one per core; on 2 cores, 2 threads train 1.4x faster than 1)")
+                   "default, one per core; on 2 cores, 2 threads train 1.26x faster than 1)")
 
 
 def _compute(a: argparse.Namespace) -> str:
@@ -344,12 +345,20 @@ def cmd_train_base(a: argparse.Namespace) -> int:
     from .agent.trainer import read_log
 
     read_log(out.with_suffix(".jsonl"))  # a foreign log beside the checkpoint is refused before anything is written
+    from .agent.launch import cpu_count, default_procs, run_ranks
+
+    procs = a.procs or default_procs(device, a.preset, a.threads)
+    if procs > 1 and (os.environ.get("WORLD_SIZE") or device != "cpu"):
+        raise VlnclError(f"--procs {procs}: CPU training only, and not under torchrun (which starts the ranks itself)")
     inp = rank0_first(lambda: prepare(a.preset, a.workdir, a.scenes, a.features, a.data, seed=a.seed,
                                       progress=not a.quiet, need_features=a.observations == "store",
                                       condition=a.condition), device)
+    if procs > 1:  # the inputs are built: the ranks find them and train
+        return run_ranks(a.argv, procs, a.threads or max(1, cpu_count() // procs))
     r = train_base(inp, a.preset, out, seed=a.seed, blind=a.blind, iterations=a.iterations,
                    observations=a.observations, progress=not a.quiet, frame=a.frame, sets=sets, device=device)
-    print(json.dumps({"checkpoint": str(out), "iterations": r["iterations"], "seconds": r["seconds"], "eval": r["eval"]}, indent=1))
+    if os.environ.get("RANK", "0") == "0":  # under torchrun or --procs, rank 0 speaks for the run
+        print(json.dumps({"checkpoint": str(out), "iterations": r["iterations"], "seconds": r["seconds"], "eval": r["eval"]}, indent=1))
     return 0
 
 
@@ -550,7 +559,20 @@ def _run_continual_sweep(a, methods, seeds, params, cfg, device, conditions, sin
     t = time.perf_counter()
     if not a.base and not base_is_complete(base, a.preset):
         print(f"no finished base checkpoint at {base}; training it first (vlncl train-base)", file=sys.stderr)
-        train_base(inp, a.preset, base, progress=not a.quiet, device=device)
+        from .agent.launch import default_procs, run_ranks
+
+        procs = default_procs(device, a.preset, a.threads) if a.observations == "store" else 1
+        if procs > 1:  # as train-base would: one process of one thread per core (README 'Speed of the agent')
+            argv = ["train-base", "--preset", a.preset, "--workdir", str(a.workdir), "--scenes", str(inp.scenes),
+                    "--features", str(inp.features), "--data", str(inp.data), "--out", str(base),
+                    *(["-q"] if a.quiet else [])]
+            rc = run_ranks(argv, procs, stdout_to_stderr=True)
+            if rc != 0:
+                err = VlnclError(f"training the base agent {base} failed (exit {rc}; its error is above)")
+                err.exit_code = rc
+                raise err
+        else:
+            train_base(inp, a.preset, base, progress=not a.quiet, device=device)
         timings["base agent"] = _took(t)
     else:
         timings["base agent"] = "cached"
@@ -763,6 +785,10 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--frame", choices=["world", "start"], help="frame of history positions and the target grid "
                    "(default: the preset's, world; see ModelConfig.frame)")
     t.add_argument("--blind", action="store_true", help="blank the instruction (the instruction-blind baseline)")
+    t.add_argument("--procs", type=count(1, 64), help="training processes on this machine, each taking its slice of "
+                   "every batch (DDP over gloo; default: 2 on a CPU with 2 or more cores for the default and paper "
+                   "presets, 1 for tiny, on a GPU, under torchrun or with --threads; on 2 cores 2 processes of one "
+                   "thread train 1.41x faster than one process of 2 threads)")
     t.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override a preset field: model.hidden=256, train.lr=1e-3, weights.rl=0.5 (repeatable)")
     _add_compute(t)
@@ -860,6 +886,7 @@ def _one_line(msg: str) -> str:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     a = parser.parse_args(argv)
+    a.argv = list(sys.argv[1:] if argv is None else argv)  # what train-base --procs hands its ranks
     if not getattr(a, "command", None):
         parser.print_help()
         return 2
@@ -880,7 +907,6 @@ def main(argv: list[str] | None = None) -> int:
         print("vlncl: interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:  # the reader of stdout went away ('vlncl dataset-stats ... | head'): not an error of ours
-        import os
 
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # so Python's exit flush does not fail again
         return 141
