@@ -7,9 +7,12 @@
 Each setting trains a fresh model of the preset (seed 0) in its own process: 3 untimed warm-up
 iterations, then ``--iterations`` timed ones, no evaluation. The settings: 1 torch thread; 2 threads
 with OpenMP's default wait policy, with ``OMP_WAIT_POLICY=PASSIVE`` (waiting threads sleep at once)
-and with ``ACTIVE`` (they spin); and two 1-thread trainings side by side (their combined throughput).
-Every setting runs the same iterations of the same model, so their times compare; the ratios are
-against 2 threads with the default policy, which is what ``vlncl train-base`` uses on a 2-core machine.
+and with ``ACTIVE`` (they spin); 2 DistributedDataParallel ranks of 1 thread each under ``torchrun``
+(each takes half of every batch: the code path of ``vlncl train-base --procs 2``), with the default
+and the ``ACTIVE`` policy; and two 1-thread trainings side by side (their combined throughput). Every
+setting runs iterations of the same model and batch size, so their times compare; the ratios are
+against one process of 2 threads with the default policy (torch's default on a 2-core machine). The
+timed part excludes start-up: each process's ``train`` reports the seconds of its timed iterations.
 """
 
 from __future__ import annotations

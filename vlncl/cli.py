@@ -39,7 +39,7 @@ def _add_compute(p: argparse.ArgumentParser, what: str = "the model") -> None:
     p.add_argument("--device", default="auto", help=f"torch device for {what}: cpu, cuda, cuda:N, or auto "
                    "(cuda when torch sees one, else cpu; the default)")
     p.add_argument("--threads", type=count(0), default=0, help="torch threads in this process (default 0: torch's "
-                   "default, one per core; on 2 cores, 2 threads train 1.26x faster than 1)")
+                   "default, one per core; on 2 cores, 2 threads train 1.21x faster than 1)")
 
 
 def _compute(a: argparse.Namespace) -> str:
@@ -788,7 +788,7 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--procs", type=count(1, 64), help="training processes on this machine, each taking its slice of "
                    "every batch (DDP over gloo; default: 2 on a CPU with 2 or more cores for the default and paper "
                    "presets, 1 for tiny, on a GPU, under torchrun or with --threads; on 2 cores 2 processes of one "
-                   "thread train 1.41x faster than one process of 2 threads)")
+                   "thread train 1.44x faster than one process of 2 threads)")
     t.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override a preset field: model.hidden=256, train.lr=1e-3, weights.rl=0.5 (repeatable)")
     _add_compute(t)

@@ -3,7 +3,7 @@
 On a small CPU machine one training process with N torch threads spends much of its time waking and
 parking threads (the default model's operations are small). N processes of one thread each, every
 one taking its slice of each batch (DistributedDataParallel over gloo, the code path ``torchrun``
-already uses), keep the cores busy instead: on 2 cores the default preset trains 1.41x faster than
+already uses), keep the cores busy instead: on 2 cores the default preset trains 1.44x faster than
 one process with 2 threads (``bench/bench_threads.py``, README 'Speed of the agent').
 
 :func:`run_ranks` starts the ranks as children of this process, as ``torchrun --standalone`` would,
