@@ -23,6 +23,7 @@ an evaluation batch (cProfile, cumulative time of the named functions).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import sys
@@ -55,11 +56,27 @@ def _setup(a):
     return env, tok, sizes, mcfg, eps, base
 
 
+def _base_config(st: dict, base) -> "ModelConfig":
+    """The base checkpoint's model config for this side's code.
+
+    The other side's ``ModelConfig`` may predate fields of this checkpoint's (``attr_dim``): a field it does
+    not know is dropped when it is off (0, the old behaviour); one that is on cannot be compared.
+    """
+    import vlncl
+    from vlncl.agent.model import ModelConfig
+
+    known = {f.name for f in dataclasses.fields(ModelConfig)}
+    extra = {k: v for k, v in st["model_config"].items() if k not in known}
+    if any(extra.values()):
+        raise SystemExit(f"{base}: made with model fields {extra} that the vlncl in {Path(vlncl.__file__).parent} does not know")
+    return ModelConfig(**{k: v for k, v in st["model_config"].items() if k in known})
+
+
 def measure(a) -> dict:
     import torch
 
     import vlncl
-    from vlncl.agent.model import ModelConfig, Navigator
+    from vlncl.agent.model import Navigator
     from vlncl.agent.rollout import Batcher
     from vlncl.agent.trainer import TrainConfig, evaluate, load_checkpoint, train
 
@@ -72,6 +89,7 @@ def measure(a) -> dict:
         train(mcfg, cfg(a.iterations), env, tok, eps["train"], Path(d) / "ck.pt", progress=False)
         train_s = time.perf_counter() - t
     st = load_checkpoint(base)
+    mcfg_base = _base_config(st, base)
     # Training iterations of the trained agent (its sampled episodes are as long as late training's): resume a
     # copy of the base checkpoint for a.iterations more steps.
     with tempfile.TemporaryDirectory() as d:
@@ -80,12 +98,12 @@ def measure(a) -> dict:
         shutil.copy(base, Path(d) / "ck.pt")
         done = int(st["step"])
         t = time.perf_counter()
-        train(ModelConfig(**st["model_config"]), cfg(done + a.iterations), env, tok, eps["train"], Path(d) / "ck.pt",
+        train(mcfg_base, cfg(done + a.iterations), env, tok, eps["train"], Path(d) / "ck.pt",
               progress=False)
         trained_s = time.perf_counter() - t
     if rank != 0:  # under --procs, rank 0 evaluates and reports
         return {}
-    model = Navigator(ModelConfig(**st["model_config"]))
+    model = Navigator(mcfg_base)
     model.load_state_dict(st["model"])
     batcher = Batcher(env, model.cfg.feat_dim)
     evaluate(model, env, batcher, tok, eps["val_unseen"], limit=32)  # warm-up
@@ -125,14 +143,15 @@ def profile(a) -> None:
     import cProfile
     import pstats
 
-    from vlncl.agent.model import ModelConfig, Navigator
+    from vlncl.agent.model import Navigator
     from vlncl.agent.rollout import Batcher
     from vlncl.agent.trainer import TrainConfig, evaluate, load_checkpoint, train
 
     env, tok, sizes, mcfg, eps, base = _setup(a)
     cfg = lambda n: TrainConfig(**{**sizes["train"], "iterations": n, "eval_every": 10**9, "ckpt_every": 10**9})  # noqa: E731
     st = load_checkpoint(base)
-    model = Navigator(ModelConfig(**st["model_config"]))
+    mcfg_base = _base_config(st, base)
+    model = Navigator(mcfg_base)
     model.load_state_dict(st["model"])
     with tempfile.TemporaryDirectory() as d:
         train(mcfg, cfg(3), env, tok, eps["train"], Path(d) / "warm.pt", progress=False)

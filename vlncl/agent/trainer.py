@@ -443,7 +443,13 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
         optim.step()
         it += 1
         done_now += 1
-        rec = {"iter": it, "loss": round(float(loss.detach()), 5), **{f"loss/{k}": round(v, 5) for k, v in logs.items()}}
+        logs = {"loss": float(loss.detach()), **{f"loss/{k}": v for k, v in logs.items()}}
+        if world > 1:  # each rank's losses are of its slice of the batch: the log gets the mean over the ranks
+            keys = sorted(logs)  # the same keys on every rank (they follow the config)
+            vals = torch.tensor([logs[k] for k in keys], dtype=torch.float64)
+            torch.distributed.all_reduce(vals)
+            logs = dict(zip(keys, (vals / world).tolist()))
+        rec = {"iter": it, **{k: round(v, 5) for k, v in logs.items()}}
         if val and rank == 0 and (it % cfg.eval_every == 0 or it == cfg.iterations):
             for split, eps in val.items():
                 m, _ = evaluate(nav, env, batcher, tok, eps, limit=cfg.eval_episodes, blind=cfg.blind)
@@ -455,7 +461,7 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
             if it % cfg.ckpt_every == 0 or it == cfg.iterations:
                 save_checkpoint(out, nav, optim, it, cfg, model_cfg, {"eval": last_eval, "features": features,
                                                                    "episodes": {"version": episode_version}})
-            bar.set_postfix(loss=f"{float(loss.detach()):.3f}", sr=f"{last_eval.get('val_unseen', {}).get('sr', float('nan')):.1f}")
+            bar.set_postfix(loss=f"{logs['loss']:.3f}", sr=f"{last_eval.get('val_unseen', {}).get('sr', float('nan')):.1f}")
             bar.update()
         if stop_after is not None and done_now >= stop_after:
             break
