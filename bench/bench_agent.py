@@ -14,8 +14,8 @@ first ``--eval-episodes`` val_unseen instructions; its SR is printed too, and
 must agree between the two sides. ``--against REV`` runs the same measurement
 with REV's ``vlncl`` in the same run, alternating, and prints the ratios.
 ``--procs N`` trains this checkout's side as N DDP ranks of one thread each, as ``vlncl train-base``
-does by default on a multi-core CPU (the ``--against`` side runs as ``--threads`` says; evaluation
-is one process either way).
+does by default on a multi-core CPU (the ``--against`` side runs as ``--threads`` says); evaluation
+is one process either way, rank 0 with N threads once the ranks have trained.
 ``--profile`` breaks one run's time into the parts of a training iteration and
 an evaluation batch (cProfile, cumulative time of the named functions).
 """
@@ -103,6 +103,8 @@ def measure(a) -> dict:
         trained_s = time.perf_counter() - t
     if rank != 0:  # under --procs, rank 0 evaluates and reports
         return {}
+    if int(os.environ.get("WORLD_SIZE", "1")) > 1:  # evaluation is one process: it takes the cores the ranks had
+        torch.set_num_threads(int(os.environ["WORLD_SIZE"]))
     model = Navigator(mcfg_base)
     model.load_state_dict(st["model"])
     batcher = Batcher(env, model.cfg.feat_dim)
