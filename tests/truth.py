@@ -87,6 +87,33 @@ def placement(o, scene) -> str | None:
     return "middle" if all(g >= 1.0 for g, _ in walls) else None
 
 
+def turn_fields_ok(c, delta, previous) -> None:
+    """Version 5's fields of a turn: degrees (to the nearest 45), the clock hour (to the nearest 30 degrees), sharp
+    (110 degrees or more) and again (the path's previous left / right / around turn was the same)."""
+    if "degrees" in c:
+        assert c["degrees"] % 45 == 0 and abs(abs(delta) - c["degrees"]) <= 22.5 + 1e-9, (c, delta)
+    if "clock" in c:
+        assert 1 <= c["clock"] <= 12 and abs(wrap(delta - 30 * (c["clock"] % 12))) <= 15 + 1e-9, (c, delta)
+    if c.get("sharp"):
+        assert abs(delta) >= 110 - 1e-9, (c, delta)
+    if c.get("again"):
+        assert previous == c["turn"], (c, previous)
+
+
+def room_end_ok(c, scene, pos) -> None:
+    """'The end of the hallway': a long room, the last edge runs mostly along it, towards the end it stops within 1.5 m of."""
+    r = next(x for x in scene["rooms"] if x["id"] == c["room"])
+    xs, ys = [q[0] for q in r["polygon"]], [q[1] for q in r["polygon"]]
+    w, h = max(xs) - min(xs), max(ys) - min(ys)
+    assert len(r["polygon"]) == 4 and max(w, h) / min(w, h) >= 2.0, c
+    axis = 0 if w >= h else 1
+    lo, hi = (min(xs), max(xs)) if axis == 0 else (min(ys), max(ys))
+    step = pos[-1][:2] - pos[-2][:2]
+    assert abs(step[axis]) >= 0.7 * float(np.linalg.norm(step)), (c, step)
+    gap = hi - pos[-1][axis] if step[axis] > 0 else pos[-1][axis] - lo
+    assert gap <= 1.5 + 1e-9, (c, gap)
+
+
 def check_episode(e, scene, phrases, attrs: dict | None = None, nouns: dict | None = None) -> int:
     """Assert every claim of every instruction of episode ``e``; returns the number of claims checked.
 
@@ -113,9 +140,21 @@ def check_episode(e, scene, phrases, attrs: dict | None = None, nouns: dict | No
         return what.replace("_", " ") if what != "tv_stand" else "tv stand"
 
     door_nodes = [k for k in range(1, len(p) - 1) if "door" in vps[p[k]]]
+
+    def delta_at(j):
+        return wrap(heading(pos[j], pos[j + 1]) - heading(pos[j - 1], pos[j]))
+
+    def previous_turn(k):  # the path's last left / right / around turn before node k
+        for j in range(k - 1, 0, -1):
+            for cls in ("left", "right", "around"):
+                if turn_ok(cls, delta_at(j)):
+                    return cls
+        return None
+
     on_path = set().union(*(rooms_of(v) for v in p))
     for text, claims in zip(e["instructions"], e["grounding"]):
         named, said_colours, said_materials, said_sizes, said_shapes = set(), set(), set(), set(), set()
+        said_tones = set()
         for c in claims:
             n_claims += 1
             k = c["kind"]
@@ -134,6 +173,9 @@ def check_episode(e, scene, phrases, attrs: dict | None = None, nouns: dict | No
                 if "colour" in c:
                     assert attrs["objects"][o["id"]] == c["colour"], (text, c)
                     said_colours.add(c["colour"])
+                if "tone" in c:  # version 5: 'the dark blue sofa'
+                    assert "colour" in c and attrs["tones"].get(o["id"]) == c["tone"], (text, c)
+                    said_tones.add(c["tone"])
                 if "part" in c:  # 'the bed with the blue duvet'
                     assert attrs["parts"][o["id"]].get(c["part"]) == c["part_colour"], (text, c)
                     said_colours.add(c["part_colour"])
@@ -168,11 +210,14 @@ def check_episode(e, scene, phrases, attrs: dict | None = None, nouns: dict | No
                     assert seg_dist(objs[oid]["position"], a, b)[0] <= 1.6 + 1e-6, (text, c)
             elif k == "turn":
                 j = c["node"]
-                delta = wrap(heading(pos[j], pos[j + 1]) - heading(pos[j - 1], pos[j]))
+                delta = delta_at(j)
                 assert turn_ok(c["turn"], delta), (text, c, delta)
+                turn_fields_ok(c, delta, previous_turn(j))
             elif k == "initial_turn":
                 delta = wrap(heading(pos[0], pos[1]) - math.degrees(e["heading"]))
                 assert turn_ok(c["turn"], delta), (text, c, delta)
+                assert not c.get("again"), (text, c)
+                turn_fields_ok(c, delta, None)
             elif k == "door":
                 assert "door" in vps[p[c["node"]]], (text, c)
             elif k == "door_side":
@@ -183,6 +228,8 @@ def check_episode(e, scene, phrases, attrs: dict | None = None, nouns: dict | No
                 assert doors[vps[p[c["node"]]]["door"]]["kind"] == c["door_kind"], (text, c)
             elif k == "door_ordinal":
                 assert door_nodes.index(c["node"]) + 1 == c["ordinal"], (text, c, door_nodes)
+                if c.get("last"):  # version 5: 'the last doorway'
+                    assert c["ordinal"] == len(door_nodes) >= 2, (text, c, door_nodes)
             elif k == "doors_passed":
                 a, b = pos[c["edge"]], pos[c["edge"] + 1]
                 through = {vps[v]["door"] for v in p if "door" in vps[v]}
@@ -210,6 +257,20 @@ def check_episode(e, scene, phrases, attrs: dict | None = None, nouns: dict | No
                 assert len(r["polygon"]) == 4 and c["room"] in on_path, (text, c)
                 assert (ratio >= 2.0) if c["shape"] == "long" else (c["shape"] == "square" and ratio <= 1.15), (text, c, ratio)
                 said_shapes.add(c["shape"])
+            elif k == "side_group":  # version 5: 'walk past the two chairs on your left'
+                a, b = pos[c["edge"]], pos[c["edge"] + 1]
+                seen = rooms_of(p[c["edge"]]) | rooms_of(p[c["edge"] + 1])
+                n = 0
+                for o in scene["objects"]:
+                    if o["category"] != c["category"] or o["room"] not in seen:
+                        continue
+                    dist, t = seg_dist(o["position"], a, b)
+                    n += dist <= 2.0 + 1e-9 and 0.05 < t < 0.95 and side(a, b, o["position"]) == c["side"]
+                assert n == c["count"] >= 2 and nouns.get(c["noun"]) == c["category"], (text, c, n)
+                named.update(ph for ph, cat in nouns.items() if cat == c["category"])
+            elif k == "room_end":
+                assert c["room"] in rooms_of(p[-1]), (text, c)
+                room_end_ok(c, scene, pos)
             elif k == "room_has":
                 n = sum(o["room"] == c["room"] and o["category"] == c["category"] for o in scene["objects"])
                 assert n == c["count"] and c["room"] in on_path, (text, c, n)
@@ -231,7 +292,7 @@ def check_episode(e, scene, phrases, attrs: dict | None = None, nouns: dict | No
             else:
                 raise AssertionError(f"unknown claim kind {k}")
         # The text names no room or object beyond its claims (longest phrases first: 'office chair' before 'chair').
-        rest = text.lower()
+        rest = text.lower().replace("o'clock", " ")  # the clock face (version 5), not a clock on the wall
         for ph in phrases:
             if re.search(rf"\b{re.escape(ph)}\b", rest):
                 assert ph in named, (text, ph)
@@ -255,6 +316,21 @@ def check_episode(e, scene, phrases, attrs: dict | None = None, nouns: dict | No
                 assert canon in said_shapes, (text, w)
         if re.search(r"\blong\b", text.lower()):  # a long room, or a long counter
             assert "long" in said_shapes or "long" in said_sizes, (text, "long")
+        for w, canon in (("dark", "dark"), ("deep", "dark"), ("pale", "light")):  # ('light' also names lamps)
+            if re.search(rf"\b{w}\b", text.lower()):
+                assert canon in said_tones, (text, w)
+        if re.search(r"\bdegrees?\b", text.lower()):
+            assert any("degrees" in c for c in claims), (text, "degrees")
+        if "o'clock" in text.lower():
+            assert any("clock" in c for c in claims), (text, "o'clock")
+        if re.search(r"\b(sharp|sharply|hard)\b", text.lower()):
+            assert any(c.get("sharp") for c in claims), (text, "sharp")
+        if re.search(r"\b(again|once more|one more time)\b", text.lower()):
+            assert any(c.get("again") for c in claims), (text, "again")
+        if re.search(r"\blast\b", text.lower()):
+            assert any(c.get("last") for c in claims), (text, "last")
+        if re.search(r"\bend of\b", text.lower()):
+            assert any(c["kind"] == "room_end" for c in claims), (text, "end of")
         if " feet" in text.lower():
             assert any(c.get("unit") == "feet" for c in claims), (text, "feet")
     return n_claims

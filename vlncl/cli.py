@@ -758,11 +758,12 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--train-per-scene", type=count(1), help="train paths per seen scene (default 60; tiny 30)")
     e.add_argument("--val-seen-per-scene", type=count(1), help="val_seen paths per seen scene (default 12; tiny 8)")
     e.add_argument("--unseen-per-scene", type=count(1), help="paths per val_unseen / test_unseen scene (default 40; tiny 20)")
-    e.add_argument("--episode-version", type=int, choices=(1, 2, 3, 4), help="the instruction generator: 1 (the "
+    e.add_argument("--episode-version", type=int, choices=(1, 2, 3, 4, 5), help="the instruction generator: 1 (the "
                    "default today), 2 (colours and materials, unique references, relations, ordinals, distances; see "
-                   "README 'Episodes'), 3 (version 2's claims in a larger vocabulary) or 4 (version 3 with room shapes, "
-                   "object sizes, distances in feet, more frames, R2R's length); the default folder of version "
-                   "N >= 2 ends in -eN")
+                   "README 'Episodes'), 3 (version 2's claims in a larger vocabulary), 4 (version 3 with room shapes, "
+                   "object sizes, distances in feet, more frames, R2R's length) or 5 (version 4 with turns in degrees "
+                   "and on the clock, groups of objects, the end of a hallway, the last doorway, more frames); the "
+                   "default folder of version N >= 2 ends in -eN")
     _add_common(e, preset=True)
     e.set_defaults(func=cmd_make_episodes)
 

@@ -18,14 +18,14 @@ from vlncl.data.language import OBJECT_NOUNS, OBJECT_SIZE, ROOM_NOUNS, ROOM_SIZE
 from truth import check_episode
 
 
-@pytest.fixture(scope="module", params=[(2, "tiny"), (3, "tiny"), (4, "tiny"), (4, "tiny-v3")],
-                ids=["v2", "v3", "v4", "v4-tiny-v3"])
+@pytest.fixture(scope="module", params=[(2, "tiny"), (3, "tiny"), (4, "tiny"), (4, "tiny-v3"), (5, "tiny-v4")],
+                ids=["v2", "v3", "v4", "v4-tiny-v3", "v5-tiny-v4"])
 def v2(request, tmp_path_factory, tiny_dir):
     """Episodes of version 2, of version 3 (the same claims in version 3's words) and of version 4 (more claims);
     and version 4 on tiny-v3, whose houses hold generator 3's 17 more kinds of objects."""
     version, scene_set = request.param
     if scene_set != "tiny":
-        tiny_dir = request.getfixturevalue("tiny_v3_dir")
+        tiny_dir = request.getfixturevalue({"tiny-v3": "tiny_v3_dir", "tiny-v4": "tiny_v4_dir"}[scene_set])
     # The tiny preset's sizes, with more paths and instructions so that the rarer claims (doors passed,
     # distances, ordinals, openings) occur in it too.
     cfg = EpisodeConfig(train_per_scene=60, val_seen_per_scene=12, unseen_per_scene=40, min_edges=3, min_length=4.0,
@@ -48,6 +48,36 @@ def v2(request, tmp_path_factory, tiny_dir):
         ins = step_by_step(idx, describe_path(idx, e["path"], e["heading"]), attrs[e["scan"]],
                            np.random.default_rng(e["path_id"]), lex=LEXICONS[version].extended(words=(0, 999, 25)))
         full.append({**e, "instructions": [ins.text], "grounding": [ins.claims]})
+    if version >= 5:  # 'the end of the hallway': no tiny house has a hallway, and their long rooms are too small for
+        # a path to end at their far end, so a small house of default-v5 with a long hallway is built (house24: 4 rooms,
+        # 11 viewpoints), and of its shortest paths that end there, a few are drawn until a draw says it
+        import networkx as nx
+
+        from vlncl.data.language import room_end
+        from vlncl.scenes.builder import build_house
+        from vlncl.scenes.connectivity import load_graph
+        from vlncl.scenes.sets import get_set
+
+        sid = "house24"
+        hdir = tmp_path_factory.mktemp("default-v5") / sid
+        hdir.mkdir()
+        build_house(next(p for p in get_set("default-v5").house_params(0) if p.scene_id == sid), hdir)
+        scenes[sid] = json.loads((hdir / "scene.json").read_text())
+        attrs[sid] = scene_attributes(hdir, scenes[sid])
+        idx, g, found = SceneIndex.from_scene(scenes[sid]), load_graph(hdir / "connectivity.json"), 0
+        for goal, start in ((a, b) for a in sorted(g.nodes) for b in sorted(g.nodes) if a != b):
+            path = nx.shortest_path(g, start, goal, weight="weight")
+            d = describe_path(idx, path, 0.0)
+            if found >= 4 or len(path) < 3 or not room_end(idx, d):
+                continue
+            for seed in range(30):
+                ins = step_by_step(idx, d, attrs[sid], np.random.default_rng(seed), lex=LEXICONS[version])
+                if any(c["kind"] == "room_end" for c in ins.claims):
+                    full.append({"scan": sid, "path": path, "heading": 0.0, "path_id": -1, "instructions": [ins.text],
+                                 "grounding": [ins.claims]})
+                    found += 1
+                    break
+        assert found == 4
     return out, eps + full, scenes, attrs
 
 
@@ -93,7 +123,7 @@ def test_synonyms_name_one_kind_each():
 def test_every_v2_instruction_is_true_and_every_claim_kind_occurs(v2):
     out, eps, scenes, attrs = v2
     version = episode_version(out)
-    assert version in (2, 3, 4)
+    assert version in (2, 3, 4, 5)
     n = sum(_check(e, scenes, attrs) for e in eps)
     kinds = Counter(c["kind"] for e in eps for claims in e["grounding"] for c in claims)
     assert n > 1000 and set(kinds) <= set(claim_kinds(version))
@@ -105,7 +135,7 @@ def test_every_v2_instruction_is_true_and_every_claim_kind_occurs(v2):
     sizes = Counter(c["size"] for c in claims if c["kind"] == "object" and "size" in c)
     feet = Counter(c["value"] for c in claims if c["kind"] == "distance" and c.get("unit") == "feet")
     shapes = Counter(c["shape"] for c in claims if c["kind"] == "room_shape")
-    g3 = json.loads((out / "episodes.json").read_text())["scene_set"] == "tiny-v3"
+    g3 = json.loads((out / "episodes.json").read_text())["scene_set"] in ("tiny-v3", "tiny-v4")
     if version >= 4:  # (a distance in feet is rare: tiny-v3's own paths give one value)
         assert len(sizes) >= 4 and len(feet) >= (1 if g3 else 3) and set(shapes) == {"long", "square"}, (sizes, feet, shapes)
     else:
@@ -118,6 +148,13 @@ def test_every_v2_instruction_is_true_and_every_claim_kind_occurs(v2):
         said.update(c["category"] for c in claims if c["kind"] == "room_has")
         new = {k: v for k, v in said.items() if k in NEW_CATEGORIES}
         assert len(new) >= 8 and sum(new.values()) > 100, new
+    if version >= 5:  # version 5's fields, each said, and generator 4's kinds (windows, ceiling fans...)
+        from vlncl.scenes.catalogue_v4 import NEW_CATEGORIES_V4
+
+        fields = Counter(f for c in claims for f in ("degrees", "clock", "sharp", "again", "last", "tone") if c.get(f))
+        assert all(fields[f] for f in ("degrees", "clock", "sharp", "again", "tone")), fields
+        new = {k: v for k, v in said.items() if k in NEW_CATEGORIES_V4}
+        assert len(new) >= 5 and sum(new.values()) > 100, new
 
 
 def _first(eps, pred):
@@ -165,6 +202,44 @@ def test_the_check_catches_each_kind_of_lie(v2):
             _check(bad, scenes, attrs)
         lie(lambda e, c: c["kind"] == "room_shape", lambda c: c.update(shape={"long": "square", "square": "long"}[c["shape"]]))
         lie(lambda e, c: c["kind"] == "distance" and c.get("unit") == "feet", lambda c: c.update(value=c["value"] + 5))
+    if episode_version(v2[0]) >= 5:  # version 5: turns in degrees, on the clock, sharp, again; groups, tones, the hall's end
+        import numpy as np
+
+        from truth import room_end_ok, heading, turn_ok, wrap
+
+        def positions(e):
+            vps = {v["id"]: v for v in scenes[e["scan"]]["viewpoints"]}
+            return [np.array(vps[v]["position"]) for v in e["path"]]
+
+        def delta(e, j):
+            pos = positions(e)
+            return wrap(heading(pos[j], pos[j + 1]) - heading(pos[j - 1], pos[j]))
+
+        def previous(e, k):
+            for j in range(k - 1, 0, -1):
+                cls = next((t for t in ("left", "right", "around") if turn_ok(t, delta(e, j))), None)
+                if cls:
+                    return cls
+            return None
+
+        def at_room_end(e, c):
+            try:
+                room_end_ok({"room": c["room"]}, scenes[e["scan"]], positions(e))
+            except (AssertionError, StopIteration, ZeroDivisionError):
+                return False
+            return True
+
+        lie(lambda e, c: "degrees" in c, lambda c: c.update(degrees=c["degrees"] + 45))
+        lie(lambda e, c: "clock" in c, lambda c: c.update(clock=c["clock"] % 12 + 2))
+        lie(lambda e, c: c["kind"] == "turn" and c["turn"] in ("left", "right") and previous(e, c["node"]) != c["turn"],
+            lambda c: c.update(again=True))
+        lie(lambda e, c: c["kind"] == "turn" and c["turn"] in ("left", "right") and abs(delta(e, c["node"])) < 100,
+            lambda c: c.update(sharp=True))
+        lie(lambda e, c: c["kind"] == "side_group", lambda c: c.update(count=c["count"] + 1))
+        lie(lambda e, c: c["kind"] == "side_group", lambda c: c.update(side={"left": "right", "right": "left"}[c["side"]]))
+        lie(lambda e, c: "tone" in c, lambda c: c.update(tone={"dark": "light", "light": "dark"}[c["tone"]]))
+        lie(lambda e, c: c["kind"] == "stop_room" and not at_room_end(e, c), lambda c: c.update(kind="room_end"))
+        lie(lambda e, c: c.get("kind") == "door_ordinal" and c["ordinal"] == 1, lambda c: c.update(last=True))
 
     # an ambiguous reference: a second object of the same category and colour in the room of a named one
     e, i, j = _first(eps, lambda e, c: c["kind"] == "object")

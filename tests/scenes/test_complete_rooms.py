@@ -43,8 +43,8 @@ DEFAULT_SAMPLE = {"house03": 2, "house05": 1, "house09": 1, "house63": 0}
 @pytest.mark.parametrize("name", NEW_SETS)
 def test_every_house_is_complete(name, tmp_path, tiny_dir, request):
     s = get_set(name)
-    if name in ("tiny", "tiny-v3"):
-        d = tiny_dir if name == "tiny" else request.getfixturevalue("tiny_v3_dir")
+    if name in ("tiny", "tiny-v3", "tiny-v4"):
+        d = tiny_dir if name == "tiny" else request.getfixturevalue(name.replace("-", "_") + "_dir")
         ids = (d / "scenes.txt").read_text().split()
         assert len(ids) == s.n_houses
     else:
@@ -52,7 +52,7 @@ def test_every_house_is_complete(name, tmp_path, tiny_dir, request):
 
         d = tmp_path / name
         params = {p.scene_id: p for p in s.house_params(s.seed)}
-        # the default sample, or (default-v4: generator 3 on the default seeds) its first two houses
+        # the default sample, or (default-v4, default-v5: generators 3 and 4 on the default seeds) its first two houses
         ids = [sid for sid in DEFAULT_SAMPLE if sid in params] if name == "default" else list(params)[:2]
         plans = {}
         for sid in ids:

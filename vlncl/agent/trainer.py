@@ -138,8 +138,12 @@ def load_checkpoint(path: Path, mcfg: ModelConfig | None = None) -> dict:
         saved = {**defaults, **state.get("model_config", {})}
         diff = [f"{k}: checkpoint {saved.get(k)!r}, expected {v!r}" for k, v in asdict(mcfg).items() if saved.get(k) != v]
         if diff:
-            hint = ("; attr_dim follows weights.attr, so resume with the weights.attr the run began with"
-                    if any(d.startswith("attr_dim:") for d in diff) else "")
+            hint = ""
+            if saved.get("attr_dim") != mcfg.attr_dim:
+                hint = ("; attr_dim follows weights.attr, so resume with the weights.attr the run began with"
+                        if not (saved.get("attr_dim") and mcfg.attr_dim) else
+                        "; attr_dim is the size of the attribute vocabulary (vlncl.agent.attributes.ATTRIBUTES), which "
+                        "grew with generator 4's kinds of objects: a run begun before that cannot be resumed")
             raise VlnclError(f"{path}: made with another model config ({'; '.join(diff)}){hint}")
     return state
 

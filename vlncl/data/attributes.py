@@ -141,7 +141,40 @@ PART_NOUNS = {"duvet": "duvet", "pillow": "pillows", "sheet": "sheets", "cushion
               "vase": "vase", "coat": "coats", "book": "books", "canvas": "canvas", "top": "top", "door": "doors",
               # generator 3's parts (no earlier piece has a part of these names)
               "towel": "towel", "bowl": "bowl", "clothes": "clothes", "face": "face", "mantel": "mantel",
-              "drawer": "drawers"}
+              "drawer": "drawers",
+              # generator 4's parts (no earlier piece has a part of these names)
+              "drapes": "curtains", "blinds": "blinds", "barstool": "stools", "banister": "banister", "steps": "steps",
+              "blades": "blades", "umbrellas": "umbrellas", "bottles": "bottles", "fish": "fish"}
+
+
+# Episode version 5's tones: an object's colour is 'dark' or 'light' when the surface that carries its name has a
+# mean CIE L* at most DARK_L or at least LIGHT_L (white, black and beige are not toned: they are light or dark by name).
+DARK_L, LIGHT_L = 35.0, 68.0
+UNTONED = ("white", "black", "beige")
+
+
+def object_tones(model, object_ids, colours: dict[str, str | None]) -> dict[str, str]:
+    """Per object with a toned colour name (:data:`UNTONED` are not), 'dark' or 'light' where the area-weighted
+    mean L* of its geoms of that name is clearly so (:data:`DARK_L`, :data:`LIGHT_L`); objects in between have none."""
+    out = {}
+    for oid, geoms in object_geoms(model, object_ids).items():
+        name = colours.get(oid)
+        if name is None or name in UNTONED:
+            continue
+        area = lightness = 0.0
+        for g in geoms:
+            rgb = geom_rgb(model, g)
+            if colour_name(rgb) == name:
+                a = _geom_area(model, g)
+                area += a
+                lightness += a * float(srgb_to_lab(rgb)[0])
+        if area > 0:
+            mean = lightness / area
+            if mean <= DARK_L:
+                out[oid] = "dark"
+            elif mean >= LIGHT_L:
+                out[oid] = "light"
+    return out
 
 
 def part_colours(model, object_ids) -> dict[str, dict[str, str]]:
@@ -186,7 +219,7 @@ def wall_colours(model, room_ids) -> dict[str, str | None]:
 
 def scene_attributes(scene_dir: str | Path, scene: dict | None = None) -> dict:
     """{objects: {id: colour}, parts: {id: {part: colour}}, walls: {room id: colour or 'tiled'},
-    floors: {room id: material adjective}} of one scene."""
+    floors: {room id: material adjective}, tones: {id: 'dark' or 'light'}} of one scene."""
     import json
 
     import mujoco
@@ -196,6 +229,7 @@ def scene_attributes(scene_dir: str | Path, scene: dict | None = None) -> dict:
     model = mujoco.MjModel.from_xml_path(str(scene_dir / "scene.xml"))
     rooms = [r["id"] for r in scene["rooms"]]
     oids = [o["id"] for o in scene.get("objects", [])]
-    return {"objects": object_colours(model, oids), "parts": part_colours(model, oids),
+    colours = object_colours(model, oids)
+    return {"objects": colours, "parts": part_colours(model, oids), "tones": object_tones(model, oids, colours),
             "walls": wall_colours(model, rooms),
             "floors": {r["id"]: FLOOR_WORDS.get(r.get("floor_material")) for r in scene["rooms"]}}

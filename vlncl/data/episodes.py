@@ -32,8 +32,10 @@ SPLITS = ("train", "val_seen", "val_unseen", "test_unseen")
 EPISODE_VERSION = 1  # the default version; recorded in episodes.json; bumped whenever the generator's output changes
 # Versions that make-episodes can still write: 1, the first generator (vlncl.data.instructions); 2, the richer
 # language with attributes, unique references, relations, ordinals and distances (vlncl.data.language); 3, the
-# same claims in a larger vocabulary (vlncl.data.language.LEX3: synonyms, frames, spellings).
-EPISODE_VERSIONS = (1, 2, 3, 4)
+# same claims in a larger vocabulary (vlncl.data.language.LEX3: synonyms, frames, spellings); 4, room shapes, object
+# sizes, feet and R2R's length (LEX4); 5, turns in degrees and on the clock, sharp turns and turns 'again', groups of
+# objects, the end of a hallway, the last doorway, hallway and entering frames, contractions (LEX5).
+EPISODE_VERSIONS = (1, 2, 3, 4, 5)
 
 
 @dataclass
@@ -113,7 +115,7 @@ def candidate_paths(graph: nx.Graph, room_vps: set[str], cfg: EpisodeConfig) -> 
 def make_episode(scan: str, path: list[str], graph: nx.Graph, idx: SceneIndex, rng: np.random.Generator,
                  path_id: int, n_instr: int, attrs: dict | None = None, version: int = 2) -> dict:
     """One episode; ``attrs`` (the scene's :func:`vlncl.data.attributes.scene_attributes`) selects the generator of
-    :mod:`vlncl.data.language`, in episode ``version``'s words (2 to 4)."""
+    :mod:`vlncl.data.language`, in episode ``version``'s words (2 to 5)."""
     heading = float(rng.uniform(0, 2 * math.pi))
     d = describe_path(idx, path, heading)
     if attrs is None:

@@ -49,11 +49,12 @@ CLAIM_KINDS = ("initial_turn", "room", "object", "side", "between", "turn", "doo
                "door_ordinal", "doors_passed", "distance", "floor", "walls", "room_has", "room_size", "stop_room",
                "stop_object")
 CLAIM_KINDS_V4 = CLAIM_KINDS + ("room_shape",)  # version 4 also says a room's shape (and, in existing kinds, more)
+CLAIM_KINDS_V5 = CLAIM_KINDS_V4 + ("side_group", "room_end")  # version 5: 'the two chairs', 'the end of the hallway'
 
 
 def claim_kinds(version: int) -> tuple[str, ...]:
     """The claim kinds episode ``version``'s instructions make."""
-    return CLAIM_KINDS_V4 if version >= 4 else CLAIM_KINDS
+    return CLAIM_KINDS_V5 if version >= 5 else CLAIM_KINDS_V4 if version >= 4 else CLAIM_KINDS
 
 # Nouns: each synonym names one category only (a test checks), so a phrase never picks out another kind.
 OBJECT_NOUNS = {
@@ -77,6 +78,16 @@ OBJECT_NOUNS = {
     "radiator": ["radiator", "heater"], "shoe_rack": ["shoe rack", "shoe shelf"], "side_table": ["end table", "lamp table"],
     "sideboard": ["sideboard", "buffet"], "towel_rail": ["towel rail", "towel rack"],
     "trash_can": ["trash can", "bin", "wastebasket"], "wall_clock": ["clock", "wall clock"],
+    # Generator 4's kinds (tiny-v4, default-v5).
+    "window": ["window"], "staircase": ["staircase", "stairway", "flight of stairs"],
+    "kitchen_island": ["kitchen island", "island"], "ceiling_fan": ["ceiling fan", "fan"],
+    "chandelier": ["chandelier", "light fixture"], "cabinet": ["cabinet", "cupboard"],
+    "umbrella_stand": ["umbrella stand"], "exercise_bike": ["exercise bike", "exercise bicycle"],
+    "treadmill": ["treadmill"], "aquarium": ["aquarium", "fish tank"], "rocking_chair": ["rocking chair", "rocker"],
+    "guitar": ["guitar"], "ironing_board": ["ironing board"], "bean_bag": ["bean bag", "beanbag"],
+    "whiteboard": ["whiteboard"], "bicycle": ["bicycle", "bike"], "speaker": ["speaker", "loudspeaker"],
+    "globe": ["globe"], "sculpture": ["sculpture", "statue"], "floor_vase": ["floor vase", "standing vase"],
+    "wine_rack": ["wine rack"], "dressing_table": ["dressing table"],
 }
 ROOM_NOUNS = {
     "bedroom": ["bedroom"], "bathroom": ["bathroom", "washroom", "restroom"],
@@ -198,6 +209,17 @@ class Lexicon:
         self.shapes: dict[str, list[str]] = kw.get("shapes", {})  # room shape -> its adjectives
         self.sizes: dict[str, list[str]] = kw.get("sizes", {})  # object size word (OBJECT_SIZE) -> how it is written
         self.words: tuple[int, int, int] = kw.get("words", (MIN_WORDS, MAX_WORDS, TARGET_WORDS))  # the length fit
+        # From version 5 (empty: not said).
+        self.hall_enter: list[str] = kw.get("hall_enter", [])  # 'walk down the corridor'
+        self.enter_turn: list[str] = kw.get("enter_turn", [])  # 'after entering {room}', then the turn
+        self.room_end: list[str] = kw.get("room_end", [])  # '{stop} at the end of {room}'
+        self.last: list[str] = kw.get("last", [])  # 'the last doorway'
+        self.sharp: dict[str, list[str]] = kw.get("sharp", {})  # a turn of 110 degrees or more
+        self.degrees: list[str] = kw.get("degrees", [])  # '{turn} {about} {n} degrees to your {side}'
+        self.clock: list[str] = kw.get("clock", [])  # 'turn to your {n} o'clock'
+        self.again: list[str] = kw.get("again", [])  # the path's previous turn went the same way
+        self.tones: dict[str, list[str]] = kw.get("tones", {})  # 'dark', 'light' -> how they are written
+        self.group: list[str] = kw.get("group", [])  # '{pass} the {n} {things} on your {side}'
 
     def extended(self, **more) -> "Lexicon":
         """A copy with more words: each list gets its new entries appended, each dict's lists theirs (the
@@ -252,7 +274,15 @@ LEX3 = LEX2.extended(
         "ottoman": ["pouf", "footrest"], "piano": ["keyboard instrument"], "radiator": ["heating unit"],
         "shoe_rack": ["shoe stand", "shoe storage"], "side_table": ["occasional table", "accent table"],
         "sideboard": ["credenza", "buffet cabinet"], "towel_rail": ["towel bar", "towel holder"],
-        "trash_can": ["garbage can", "rubbish bin", "waste bin"], "wall_clock": ["timepiece"]},
+        "trash_can": ["garbage can", "rubbish bin", "waste bin"], "wall_clock": ["timepiece"],
+        "staircase": ["set of stairs"], "kitchen_island": ["breakfast bar"],
+        "ceiling_fan": ["overhead fan"], "chandelier": ["pendant light", "hanging light"],
+        "cabinet": ["storage cabinet", "storage cupboard"], "umbrella_stand": ["umbrella holder"],
+        "exercise_bike": ["spin bike"], "treadmill": ["running machine"],
+        "ironing_board": ["ironing table"], "bean_bag": ["floor cushion"], "whiteboard": ["dry-erase board"],
+        "bicycle": ["push bike"], "speaker": ["floor speaker", "stereo speaker"],
+        "globe": ["world globe"], "sculpture": ["figure"], "floor_vase": ["urn"],
+        "wine_rack": ["bottle rack"], "dressing_table": ["makeup table"]},
     rooms={"living_room": ["den", "front room", "tv room"], "bedroom": ["guest room", "sleeping room"],
            "kitchen": ["cooking area"], "dining_room": ["eating area", "dining space"],
            "hallway": ["walkway"], "office": ["work room", "office space"],
@@ -329,7 +359,86 @@ LEX4 = LEX3.extended(
     through_door=["go out through the doorway", "walk out the door", "pass through the doorway", "exit through the door"],
     about=["close to", "just about", "maybe"],
 )
-LEXICONS = {lex.version: lex for lex in (LEX2, LEX3, LEX4)}
+# Version 5: new claims with their own words (a turn in degrees or on the clock face, a sharp turn, a turn
+# 'again', several objects of a kind passed together, the end of a hallway, the last doorway), generator 4's
+# things (windows, stairs, ceiling fixtures...: their nouns are in the lists above), frames that people use
+# for hallways, for a turn on entering a room, and contractions.
+LEX5 = LEX4.extended(
+    version=5,
+    hall_enter=["walk down", "head down", "go down", "follow", "walk along", "continue along", "make your way down",
+                "go along", "walk the length of", "proceed down"],
+    enter_turn=["after entering {room}", "once inside {room}", "upon entering {room}", "as you enter {room}",
+                "on entering {room}", "once you reach {room}", "when you reach {room}", "after you get into {room}",
+                "as soon as you are in {room}", "having entered {room}"],
+    room_end=["{stop} at the end of {room}", "{stop} at the far end of {room}", "walk to the end of {room} and {stop}",
+              "go all the way to the end of {room} and {stop} there", "{stop} when you reach the end of {room}"],
+    last=["last", "final"],
+    tones={"dark": ["dark", "deep"], "light": ["light", "pale"]},
+    sharp={"left": ["take a sharp left", "make a sharp left turn", "turn sharply to the left", "hook a hard left"],
+           "right": ["take a sharp right", "make a sharp right turn", "turn sharply to the right", "hook a hard right"]},
+    degrees=["turn {about} {n} degrees to your {side}", "make a {n}-degree turn to the {side}",
+             "rotate {about} {n} degrees {side}", "turn {side} by {about} {n} degrees"],
+    clock=["turn to your {n} o'clock", "face your {n} o'clock", "head towards your {n} o'clock"],
+    again=["again", "once more", "one more time"],
+    group=["{pass} the {n} {things} on your {side}", "{pass} {n} {things} on your {side}",
+           "{pass} a group of {n} {things} on your {side}", "{pass} the {n} {things}, keeping them on your {side}"],
+    stop_frames=["you're done when you are {next} {obj}", "you'll find your goal {next} {obj}",
+                 "that's your goal: {stop} {next} {obj}", "you've arrived once you're {next} {obj}",
+                 "you'll {stop} {next} {obj}", "{stop} {next} {obj}; that's where you finish",
+                 "{stop} directly {next} {obj}",
+                 "make sure you {stop} {next} {obj}", "your walk ends {next} {obj}",
+                 "your route ends {next} {obj}", "the journey is complete once you are {next} {obj}",
+                 "your target is the spot {next} {obj}", "{stop} once you are standing {next} {obj}",
+                 "you are finished when you reach {obj}", "the endpoint is {next} {obj}"],
+    side=["keep going, passing {obj} on your {side}", "walk on, passing {obj} to your {side}",
+          "{pass} {obj} along your {side}"],
+    walk=["continue walking", "keep heading", "step", "venture", "keep moving", "wander on"],
+    enter=["go on into", "walk on into", "step through into", "make your way inside", "head on into", "get into",
+           "pop into", "nip into"],
+    exit=["walk out from", "step out from", "head out from", "exit from", "get out from", "come out from", "vacate"],
+    pass_=["walk along past", "continue by", "go along past", "pass alongside", "head along past", "brush past",
+           "sweep past"],
+    stop=["come to a standstill", "pause and wait", "stand and wait", "stop your walk", "hold your position",
+          "stay put", "stop and stay"],
+    next_to=["by the side of", "close beside", "near to", "within reach of", "nearby to"],
+    join=["after that is done,", "when you have done that,", "moving on,", "from there on,", "moving along,",
+          "carrying on,", "soon after,", "a little further on,", "afterward,", "later,",
+          "straight after that,"],
+    straight_on=["keep walking straight", "go straight on", "continue straight ahead", "head straight on",
+                 "keep going forward", "stay straight", "move straight forward", "forge ahead", "proceed onwards"],
+    turn={"left": ["take a left-hand turn", "go to your left", "head left"],
+          "right": ["take a right-hand turn", "go to your right", "head right"],
+          "around": ["turn back around", "spin round"]},
+    start_turn={"straight": ["start walking straight", "step forward", "move forward", "head off straight",
+                             "set out forward", "go forwards", "walk onwards"],
+                "left": ["start by facing left", "turn so you face left"],
+                "right": ["start by facing right", "turn so you face right"]},
+    rooms={"living_room": ["living area", "sitting area", "lounge area", "great room", "parlour"],
+           "kitchen": ["kitchen area"], "bedroom": ["sleeping quarters", "spare room"], "bathroom": ["powder room"],
+           "dining_room": ["dinette"], "hallway": ["entry hall", "lobby"], "office": ["study area"],
+           "laundry_room": ["laundry", "utility area"]},
+    objects={
+        "armchair": ["wingback chair"], "bathtub": ["soaking tub"], "bed": ["bedstead"], "chair": ["side chair"],
+        "coat_rack": ["coat tree"], "coffee_table": ["centre table"], "console_table": ["entrance table"],
+        "counter": ["benchtop"], "desk": ["workstation"], "fridge": ["icebox"], "lamp": ["reading lamp"],
+        "nightstand": ["bedside locker"], "office_chair": ["rolling chair", "wheeled chair"],
+        "picture": ["picture frame", "wall hanging"], "plant": ["greenery"], "shelf": ["floating shelf"],
+        "shower": ["shower booth"], "sink": ["washstand"], "sofa": ["divan", "chesterfield"],
+        "stove": ["cooking range"], "toilet": ["commode", "toilet bowl"], "tv_stand": ["media unit", "tv table"],
+        "wardrobe": ["clothes press"], "washing_machine": ["front loader"], "dishwasher": ["dish machine"],
+        "dresser": ["tallboy"], "dryer": ["drier"], "filing_cabinet": ["document cabinet"],
+        "fireplace": ["chimney breast"], "laundry_basket": ["washing basket"], "ottoman": ["hassock", "foot stool"],
+        "radiator": ["heating panel"], "shoe_rack": ["shoe organizer"], "sideboard": ["server"],
+        "towel_rail": ["towel hanger"], "trash_can": ["dustbin"], "chandelier": ["ceiling light"],
+        "whiteboard": ["marker board"], "sculpture": ["statuette"], "wine_rack": ["wine holder"],
+        "guitar": ["acoustic guitar"], "kitchen_island": ["centre island"], "cabinet": ["storage unit"]},
+)
+LEXICONS = {lex.version: lex for lex in (LEX2, LEX3, LEX4, LEX5)}
+GROUP_DISTANCE = 2.0  # metres from an edge for the objects of 'walk past the two chairs on your left'
+ROOM_END_DISTANCE = 1.5  # metres from the far end of a long hallway for 'the end of the hallway'
+SHARP_TURN = 110.0  # degrees: 'a sharp left'
+DEGREE_WORDS = {45: ["forty-five"], 90: ["ninety"], 135: ["a hundred and thirty-five", "one hundred and thirty-five"],
+                180: ["a hundred and eighty", "one hundred and eighty"]}
 
 
 def room_size(idx: SceneIndex, rid: str) -> str | None:
@@ -392,7 +501,8 @@ def wall_gaps(idx: SceneIndex, oid: str) -> list[tuple[float, np.ndarray]]:
 
 def placement(idx: SceneIndex, oid: str) -> str | None:
     """'corner' (against two walls that meet), 'wall' (against one), 'middle' (clear of every wall) or None."""
-    if idx.objects[oid]["category"] in ("picture", "rug", "shelf", "mirror", "wall_clock", "towel_rail", "radiator"):
+    if idx.objects[oid]["category"] in ("picture", "rug", "shelf", "mirror", "wall_clock", "towel_rail", "radiator",
+                                        "window", "whiteboard", "ceiling_fan", "chandelier"):
         # on a wall or the floor by nature
         return None
     gaps = wall_gaps(idx, oid)
@@ -527,6 +637,10 @@ class _Builder:
         if size and self.rng.random() < 0.35:  # version 4: 'the double bed', 'the tall green plant'
             claim["size"] = size
             adj = self.pick(self.lex.sizes[size]) + " "
+        tone = self.attrs.get("tones", {}).get(oid) if say_colour and self.lex.tones and not self.lean else None
+        if tone and self.rng.random() < 0.4:  # version 5: 'the dark blue sofa'
+            claim["tone"] = tone
+            adj += self.pick(self.lex.tones[tone]) + " "
         text = f"the {adj}{self.colour(colour)} {noun}" if say_colour else f"the {adj}{noun}"
         parts = self.attrs.get("parts", {}).get(oid) or {}
         cache = self.attrs.setdefault("placement", {})  # per scene: computed once per object
@@ -602,16 +716,88 @@ def _landmarks(b: _Builder, d: PathDescription):
 
 def _stop(b: _Builder, d: PathDescription, with_room: bool | None = None) -> str:
     b.claims.append({"kind": "stop_room", "room": d.stop_room})
+    if b.lex.room_end and not b.lean and room_end(b.idx, d) and b.rng.random() < 0.6:  # version 5
+        b.claims.append({"kind": "room_end", "room": d.stop_room})
+        return b.pick(b.lex.room_end).format(stop=b.pick(b.lex.stop), room=b.room(d.stop_room)) + "."
     if d.stop_object and b.referable(d.stop_object) is not None:
         b.claims.append({"kind": "stop_object", "object": d.stop_object})
         obj = b.obj(d.stop_object)
         frame = b.pick(b.lex.stop_frames)
         text = frame.format(stop=b.pick(b.lex.stop), next=b.pick(b.lex.next_to), obj=obj)
-        closed = frame.endswith(("done", "there")) or frame.startswith(("that is", "you have"))  # no room after these
+        closed = frame.endswith(("done", "there", "finish")) or frame.startswith(("that is", "you have"))  # no room after these
         if not closed and (with_room or (with_room is None and b.rng.random() < 0.4)):
             return f"{text} in {b.room(d.stop_room)}."
         return text + "."
     return f"{b.pick(b.lex.stop)} once you are in {b.room(d.stop_room)}."
+
+
+def _turn_v5(b: _Builder, turn: str, delta: float, claim: dict, previous: str | None) -> str | None:
+    """Version 5's ways to say a left or right turn (or turning around), adding their fields to ``claim``:
+    in degrees (to the nearest 45), on the clock face (to the nearest hour), 'sharp' (110 degrees or more),
+    and 'again' (the path's previous left / right / around turn went the same way). None: say it as before."""
+    if b.lex.version < 5 or b.lean:
+        return None
+    a = abs(delta)
+    u = b.rng.random()
+    text = None
+    if turn in ("left", "right") and u < 0.25:
+        n = int(45 * round(a / 45))
+        claim["degrees"] = n
+        text = b.pick(b.lex.degrees).format(about=b.pick(b.lex.about), n=b.pick(DEGREE_WORDS[n]), side=turn)
+    elif turn in ("left", "right") and u < 0.35:
+        hour = int(round(delta / 30)) % 12 or 12
+        claim["clock"] = hour
+        text = b.pick(b.lex.clock).format(n=NUMBERS[hour])
+    elif turn in ("left", "right") and a >= SHARP_TURN and u < 0.6:
+        claim["sharp"] = True
+        text = b.pick(b.lex.sharp[turn])
+    if previous == turn and turn in ("left", "right") and b.rng.random() < 0.5:
+        claim["again"] = True
+        text = f"{text or b.pick(b.lex.turn[turn])} {b.pick(b.lex.again)}"
+    return text
+
+
+def side_groups(idx: SceneIndex, d: PathDescription) -> dict[int, list[tuple[str, str, list[str]]]]:
+    """Per edge, the categories of which two or more objects stand beside it on one side, within
+    :data:`GROUP_DISTANCE` (and between its first and last 5%) in the rooms seen from its ends:
+    (category, side, object ids). Flat things (rugs) are left out."""
+    from .describe import LANDMARK_CATEGORIES_SKIP
+
+    out: dict[int, list[tuple[str, str, list[str]]]] = {}
+    for k in range(len(d.path) - 1):
+        p, q = idx.vp_pos[d.path[k]], idx.vp_pos[d.path[k + 1]]
+        seen = idx.visible_rooms(d.path[k]) | idx.visible_rooms(d.path[k + 1])
+        near: dict[tuple[str, str], list[str]] = {}
+        for o in idx.objects.values():
+            if o["category"] in LANDMARK_CATEGORIES_SKIP or o["room"] not in seen:
+                continue
+            x = np.array([o["position"][0], o["position"][1], 0.0])
+            dist, t = point_segment_distance(x, p, q)
+            if dist <= GROUP_DISTANCE and 0.05 < t < 0.95:
+                near.setdefault((o["category"], side_of(p, q, x)), []).append(o["id"])
+        groups = [(c, sd, ids) for (c, sd), ids in sorted(near.items()) if len(ids) >= 2 and c in OBJECT_NOUNS]
+        if groups:
+            out[k] = groups
+    return out
+
+
+def room_end(idx: SceneIndex, d: PathDescription) -> bool:
+    """True if the path ends at the far end of a long room (a hallway, most often), walking along it: the last
+    viewpoint is within :data:`ROOM_END_DISTANCE` of the end the last edge walks towards, and that edge runs
+    mostly along the room's long side."""
+    rid = d.stop_room
+    if room_shape(idx, rid) != "long" or len(d.path) < 2:
+        return False
+    poly = idx.rooms[rid]["polygon"]
+    xs, ys = [q[0] for q in poly], [q[1] for q in poly]
+    axis = 0 if max(xs) - min(xs) >= max(ys) - min(ys) else 1
+    lo, hi = (min(xs), max(xs)) if axis == 0 else (min(ys), max(ys))
+    a, z = idx.vp_pos[d.path[-2]], idx.vp_pos[d.path[-1]]
+    step = np.asarray(z[:2], float) - np.asarray(a[:2], float)
+    if abs(step[axis]) < 0.7 * float(np.linalg.norm(step)):
+        return False
+    gap = hi - z[axis] if step[axis] > 0 else z[axis] - lo
+    return bool(gap <= ROOM_END_DISTANCE)
 
 
 def step_by_step(idx: SceneIndex, d: PathDescription, attrs: dict, rng, detail: int = 3, lean: bool = False,
@@ -621,6 +807,7 @@ def step_by_step(idx: SceneIndex, d: PathDescription, attrs: dict, rng, detail: 
     first_room = d.segments[0][0]
     b.claims.append({"kind": "initial_turn", "turn": d.initial_turn})
     start = b.pick(b.lex.start_turn[d.initial_turn])
+    start = _turn_v5(b, d.initial_turn, d.initial_delta, b.claims[-1], None) or start
     door_side = _first_door_side(idx, d)
     if len(d.segments) > 1:
         if door_side and rng.random() < 0.6:
@@ -632,7 +819,10 @@ def step_by_step(idx: SceneIndex, d: PathDescription, attrs: dict, rng, detail: 
     else:
         out.append(f"{start} in {b.room(first_room, describe=True)}.")
     spans = [(0, len(b.claims))]  # per sentence: the claims it makes (b.claims[first:last])
-    turns = {k: c for k, c, _ in d.turns if c in ("left", "right", "around")}
+    v5 = b.lex.version >= 5
+    # Version 5 also says slight turns ('veer left'), on every other draw.
+    slight = v5 and not b.lean and rng.random() < 0.5
+    turns = {k: c for k, c, _ in d.turns if c in ("left", "right", "around") or (slight and c.startswith("slight"))}
     marks = _landmarks(b, d)
     between = _between(b, d, marks) if rng.random() < 0.7 else None
     in_between = set(between[1:]) if between else set()
@@ -641,9 +831,14 @@ def step_by_step(idx: SceneIndex, d: PathDescription, attrs: dict, rng, detail: 
     doors_beside = passed_doors(idx, d)
     seg_start = {s: r for r, s, _ in d.segments[1:]}
     door_nodes = [k for k, _ in d.doors]
+    cache = attrs.setdefault("groups", {})  # per scene and path: the same for every draw of the length fit
+    key = tuple(d.path)
+    groups = (cache[key] if key in cache else cache.setdefault(key, side_groups(idx, d))) if v5 and not b.lean else {}
     used = 0
     for k in range(1, len(d.path)):
         clause, c0 = [], len(b.claims)
+        entered = None  # version 5: the room entered at this node (not through a named doorway), for 'after entering'
+        turn_at = None
         if k in seg_start:
             rid = seg_start[k]
             kind = idx.doors[idx.vp_door[d.path[k]]].get("kind", "door") if k in door_nodes else None
@@ -655,15 +850,26 @@ def step_by_step(idx: SceneIndex, d: PathDescription, attrs: dict, rng, detail: 
                 elif len(door_nodes) > 1 and door_nodes.index(k) < 3 and not b.lean and rng.random() < 0.5:
                     n = door_nodes.index(k) + 1
                     b.claims.append({"kind": "door_ordinal", "node": k, "ordinal": n})
-                    through = f"{b.pick(['go', 'walk', 'pass'])} through the {ORDINALS[n]} doorway"
+                    word = ORDINALS[n]
+                    if v5 and n == len(door_nodes) and rng.random() < 0.5:  # 'the last doorway'
+                        b.claims[-1]["last"] = True
+                        word = b.pick(b.lex.last)
+                    through = f"{b.pick(['go', 'walk', 'pass'])} through the {word} doorway"
                 else:
                     through = b.pick(b.lex.through_door)
                 clause.append(f"{through} into {b.room(rid, describe=True)}")
             else:
-                clause.append(f"{b.pick(b.lex.enter)} {b.room(rid, describe=True)}")
+                hall = v5 and idx.room_type(rid) == "hallway" and rng.random() < 0.5
+                verb = b.pick(b.lex.hall_enter if hall else b.lex.enter)  # 'walk down the corridor'
+                entered = b.room(rid, describe=True)
+                clause.append(f"{verb} {entered}")
         if k in turns and k < len(d.path) - 1 and not (b.lean and clause and turns[k] != "around"):
             b.claims.append({"kind": "turn", "node": k, "turn": turns[k]})
-            clause.append(b.pick(b.lex.turn[turns[k]]))
+            before = [j for j in turns if j < k]
+            previous = turns[max(before)] if before else None
+            delta = next(x for j, _, x in d.turns if j == k)
+            clause.append(_turn_v5(b, turns[k], delta, b.claims[-1], previous) or b.pick(b.lex.turn[turns[k]]))
+            turn_at = len(clause) - 1
         edge = k - 1
         if edge in runs and not clause and not b.lean:
             z = runs[edge]
@@ -680,7 +886,15 @@ def step_by_step(idx: SceneIndex, d: PathDescription, attrs: dict, rng, detail: 
                     amount = f"{NUMBERS.get(metres, str(metres))} {b.pick1(b.lex.metres)}"
                 b.claims.append(claim)
                 clause.append(f"{straight} for {about} {amount}")
-        if between and between[0] == edge and used < detail:
+        if edge in groups and used < detail and rng.random() < 0.5:  # version 5: 'walk past the two chairs'
+            used += 1
+            cat, side, ids = groups[edge][0]
+            noun = b.pick([n for n in b.lex.objects[cat] if " of " not in n] or [cat.replace("_", " ")])
+            b.claims.append({"kind": "side_group", "edge": edge, "side": side, "category": cat, "count": len(ids),
+                             "noun": noun})
+            clause.append(b.pick(b.lex.group).format(**{"pass": b.pick(b.lex.pass_)}, n=NUMBERS.get(len(ids), str(len(ids))),
+                                                     things=plural(noun), side=side))
+        elif between and between[0] == edge and used < detail:
             used += 1
             _, left, right = between
             b.claims.append({"kind": "between", "edge": edge, "left": left, "right": right})
@@ -703,7 +917,11 @@ def step_by_step(idx: SceneIndex, d: PathDescription, attrs: dict, rng, detail: 
                     clause.append(f"{b.pick(b.lex.doors_pass)} {'a door' if n == 1 else NUMBERS[n] + ' doors'} "
                                   f"on your {side}")
                     break
-        if clause:
+        if v5 and entered is not None and turn_at == 1 and len(clause) == 2 and rng.random() < 0.5:
+            # version 5: 'after entering the kitchen, turn left' (the turn is made where the room is entered)
+            out.append(f"{b.pick(b.lex.enter_turn).format(room=entered)}, {clause[1]}.")
+            spans.append((c0, len(b.claims)))
+        elif clause:
             out.append((" and ".join(clause) if len(clause) < 3 else ", ".join(clause[:-1]) + " and " + clause[-1]) + ".")
             spans.append((c0, len(b.claims)))
     c0 = len(b.claims)
@@ -715,7 +933,8 @@ def step_by_step(idx: SceneIndex, d: PathDescription, attrs: dict, rng, detail: 
 
 # Claims that say more than the route's skeleton (rooms, turns, the stop): kept first when a sentence must go.
 RICH = {"side", "between", "distance", "doors_passed", "door_ordinal", "door_kind", "door_side", "room_has", "room_size",
-        "room_shape", "floor", "walls"}
+        "room_shape", "floor", "walls", "side_group", "room_end"}
+RICH_FIELDS = ("colour", "size", "part", "placement", "degrees", "clock", "sharp", "again", "last", "tone")
 
 
 def _within_words(out: list[str], spans: list[tuple[int, int]], b: _Builder) -> list[str]:
@@ -735,7 +954,7 @@ def _within_words(out: list[str], spans: list[tuple[int, int]], b: _Builder) -> 
 
     def value(i):
         cs = b.claims[spans[i][0]:spans[i][1]]
-        rich = sum(c["kind"] in RICH or any(k in c for k in ("colour", "size", "part", "placement")) for c in cs)
+        rich = sum(c["kind"] in RICH or any(k in c for k in RICH_FIELDS) for c in cs)
         return (2 * rich + len(cs)) / words[i]
 
     keep = list(range(len(out)))

@@ -468,6 +468,32 @@ ADDED_V3: dict[str, list[tuple[str, str, float]]] = {
 }
 ROOM_FURNITURE_V3 = {room: ROOM_FURNITURE_V2[room] + ADDED_V3.get(room, []) for room in ROOM_FURNITURE_V2}
 
+# Generator 4 (tiny-v4, default-v5): generator 3's rooms, and after their pieces windows on the walls that face
+# outside ("outer"), ceiling fixtures, a staircase and 19 more kinds of things (vlncl.scenes.catalogue_v4),
+# none of them required. The big pieces come first, so the small ones fill what is left.
+ADDED_V4: dict[str, list[tuple[str, str, float]]] = {
+    "bedroom": [("window", "outer", 0.9), ("window", "outer", 0.3), ("ceiling_fan", "center", 0.35),
+                ("dressing_table", "wall", 0.3), ("rocking_chair", "corner", 0.12), ("guitar", "corner", 0.12),
+                ("bean_bag", "corner", 0.12), ("exercise_bike", "wall", 0.08)],
+    "living_room": [("window", "outer", 0.95), ("window", "outer", 0.5), ("staircase", "wall", 0.35),
+                    ("ceiling_fan", "center", 0.3), ("aquarium", "wall", 0.15), ("speaker", "corner", 0.3),
+                    ("rocking_chair", "corner", 0.2), ("guitar", "corner", 0.15), ("bean_bag", "corner", 0.15),
+                    ("sculpture", "corner", 0.15), ("floor_vase", "corner", 0.25)],
+    "kitchen": [("window", "outer", 0.8), ("kitchen_island", "center", 0.45), ("cabinet", "wall", 0.35),
+                ("wine_rack", "wall", 0.2)],
+    "dining_room": [("window", "outer", 0.85), ("chandelier", "center", 0.6), ("cabinet", "wall", 0.2),
+                    ("wine_rack", "wall", 0.25), ("floor_vase", "corner", 0.2)],
+    "bathroom": [("window", "outer", 0.4)],
+    "office": [("window", "outer", 0.85), ("whiteboard", "wall", 0.4), ("globe", "corner", 0.25),
+               ("cabinet", "wall", 0.3), ("ceiling_fan", "center", 0.2), ("treadmill", "wall", 0.08),
+               ("speaker", "corner", 0.15)],
+    "laundry_room": [("window", "outer", 0.4), ("ironing_board", "wall", 0.5), ("cabinet", "wall", 0.4)],
+    "hallway": [("window", "outer", 0.4), ("staircase", "wall", 0.5), ("umbrella_stand", "corner", 0.35),
+                ("bicycle", "wall", 0.15), ("sculpture", "corner", 0.15), ("floor_vase", "corner", 0.2),
+                ("chandelier", "center", 0.15)],
+}
+ROOM_FURNITURE_V4 = {room: ROOM_FURNITURE_V3[room] + ADDED_V4.get(room, []) for room in ROOM_FURNITURE_V3}
+
 # What a complete room of each type holds (generator 2): scene.json categories, for the tests and checks.
 REQUIRED_CATEGORIES: dict[str, tuple[str, ...]] = {
     "bedroom": ("bed",), "living_room": ("sofa",), "kitchen": ("fridge", "stove", "sink"),
@@ -488,6 +514,23 @@ def catalogue_v3() -> dict[str, Callable[[np.random.Generator], Piece]]:
     from .catalogue_v3 import CATALOGUE_V3
 
     return {**catalogue_v2(), **CATALOGUE_V3}
+
+
+def catalogue_v4() -> dict[str, Callable[[np.random.Generator], Piece]]:
+    """Generator 4's catalogue: generator 3's and the new kinds of :mod:`.catalogue_v4`."""
+    from .catalogue_v4 import CATALOGUE_V4
+
+    return {**catalogue_v3(), **CATALOGUE_V4}
+
+
+def outer_sides(house: House, room: Room, eps: float = 1e-6) -> list[int]:
+    """The wall sides of ``room`` (0 south, 1 north, 2 west, 3 east) that lie on the house's outline: they face outside."""
+    x0, y0, x1, y1 = room.rect
+    fx0, fy0, fx1, fy1 = house.footprint
+    if fx1 - fx0 <= eps or fy1 - fy0 <= eps:  # no outline recorded: the union of the rooms' rectangles
+        fx0, fy0 = min(r.rect[0] for r in house.rooms), min(r.rect[1] for r in house.rooms)
+        fx1, fy1 = max(r.rect[2] for r in house.rooms), max(r.rect[3] for r in house.rooms)
+    return [s for s, on in enumerate((abs(y0 - fy0) < eps, abs(y1 - fy1) < eps, abs(x0 - fx0) < eps, abs(x1 - fx1) < eps)) if on]
 
 
 class NoFit(Exception):
@@ -585,8 +628,9 @@ def furnish_room(house: House, room: Room, rng: np.random.Generator, generator: 
     keepout = _door_keepout(house, room)
     placed: list[Placed] = []
     anchors: dict[int, Placed | None] = {}
-    table = ROOM_FURNITURE if generator == 1 else ROOM_FURNITURE_V2 if generator == 2 else ROOM_FURNITURE_V3
-    catalogue = CATALOGUE if generator == 1 else catalogue_v2() if generator == 2 else catalogue_v3()
+    table = {1: ROOM_FURNITURE, 2: ROOM_FURNITURE_V2, 3: ROOM_FURNITURE_V3}.get(generator, ROOM_FURNITURE_V4)
+    catalogue = CATALOGUE if generator == 1 else catalogue_v2() if generator == 2 else catalogue_v3() if generator == 3 else catalogue_v4()
+    outer = outer_sides(house, room) if generator >= 4 else []
 
     def overlaps(p: Placed, q: Placed) -> bool:
         if q.piece.walkable:
@@ -609,7 +653,7 @@ def furnish_room(house: House, room: Room, rng: np.random.Generator, generator: 
 
     def candidate(piece, kind, anchor, name, side, t, jitter, dist) -> Placed:
         w, d, _ = piece.size
-        if kind in ("wall", "corner"):
+        if kind in ("wall", "corner", "outer"):
             gap = 0.0 if piece.mounted else 0.02
             cand = Placed(piece, room.id, *_against_wall(side, t, interior, w, d, gap), wall=side)
         elif kind == "center":
@@ -674,6 +718,8 @@ def furnish_room(house: House, room: Room, rng: np.random.Generator, generator: 
         anchor = anchors.get(int(ref)) if ref else None
         if ref and anchor is None:
             continue
+        if kind == "outer" and not outer:  # an inside room: no wall faces outside
+            continue
         if kind == "around":
             chairs = _chairs_around(anchor, room, rng, free)
             if required and not chairs:
@@ -689,6 +735,9 @@ def furnish_room(house: House, room: Room, rng: np.random.Generator, generator: 
             if kind in ("wall", "corner"):
                 side = int(rng.integers(4))
                 t = float(rng.choice([0.0, 1.0])) if kind == "corner" else float(rng.uniform(0, 1))
+            elif kind == "outer":  # generator 4's windows: a wall that faces outside
+                side = outer[int(rng.integers(len(outer)))]
+                t = float(rng.uniform(0.15, 0.85))
             elif kind == "center":
                 jitter = (rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3))
             elif kind == "front":

@@ -109,6 +109,11 @@ register(SceneSet("default", "default-v3", 64, (48, 8, 8), rooms=(4, 10), area_s
 register(SceneSet("tiny-v3", "tiny-v3", 5, (2, 2, 1), rooms=(4, 5), area_scale=0.85, prefix="tiny", generator=3))
 register(SceneSet("default-v4", "default-v4", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house",
                   split_pool=40, generator=3))
+# Generator 4: the same seeds, sizes and splits with windows on the walls that face outside, staircases, ceiling
+# fans, chandeliers, kitchen islands and 17 more kinds (vlncl.scenes.catalogue_v4). Not the default yet.
+register(SceneSet("tiny-v4", "tiny-v4", 5, (2, 2, 1), rooms=(4, 5), area_scale=0.85, prefix="tiny", generator=4))
+register(SceneSet("default-v5", "default-v5", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house",
+                  split_pool=40, generator=4))
 # The earlier versions, kept buildable (generator 1, byte-identical) to reproduce their published results.
 # tiny-v1: the first test set. default-v2 = v1's 40 houses (same houses, val/test split and episodes) plus 24
 # more training houses: trained on v1's 24, the base agent reached 29.9 SR on val_unseen; on v2's 48, 35.9

@@ -15,7 +15,7 @@ import numpy as np
 from ..errors import VlnclError
 from .connectivity import graph_from_entries, load_connectivity
 from .folder import read_scene
-from .graph import MAX_EDGE, RayCaster
+from .graph import HEADROOM, MAX_EDGE, RayCaster
 from .mjcf import compile_with_warnings
 
 
@@ -74,7 +74,9 @@ def check_geometry(scene_dir: Path, model) -> list[str]:
     caster = RayCaster(model, floor_z)
     problems = []
     pos = {}
-    blocks = [o["bbox"] for o in scene.get("objects", []) if not o.get("walkable", False)]
+    # Rugs are walked on, and a person stands under a ceiling fan or a chandelier that hangs above the headroom.
+    blocks = [o["bbox"] for o in scene.get("objects", []) if not o.get("walkable", False)
+              and not (o.get("mounted", False) and o["bbox"]["min"][2] >= HEADROOM)]
     for e in entries:
         x, y, z = e["pose"][3], e["pose"][7], e["pose"][11]
         fz = z - e["height"]
