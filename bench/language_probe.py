@@ -28,20 +28,28 @@ MATERIALS = ("wooden", "carpeted", "tiled", "stone")
 SPELLINGS = {"gray": "grey", "hardwood": "wooden", "wood": "wooden", "tile": "tiled"}  # episode version 3's other words
 
 
+TONES = {"dark": "light", "deep": "light", "light": "dark", "pale": "dark"}  # episode version 5: 'the dark blue sofa'
+
+
 def swap_attributes(text: str, rng) -> tuple[str, int]:
-    """``text`` with every colour and material word replaced by another of its kind; and how many were replaced."""
+    """``text`` with every colour and material word replaced by another of its kind, and every tone before a colour
+    (version 5) by the opposite one; and how many were replaced."""
     n = 0
 
     def repl(m):
         nonlocal n
         w = m.group(0)
+        n += 1
+        if w in TONES:
+            return TONES[w]
         canon = SPELLINGS.get(w, w)
         pool = COLOURS if canon in COLOURS else MATERIALS
-        n += 1
         return str(rng.choice([x for x in pool if x != canon]))  # another attribute, not a synonym of this one
 
+    colours = "|".join(COLOURS + ("gray",))
     words = "|".join(COLOURS + MATERIALS + tuple(SPELLINGS))
-    return re.sub(rf"\b({words})\b", repl, text), n
+    # a tone only where it qualifies a colour ('light' also names fixtures: 'the ceiling light')
+    return re.sub(rf"\b(?:(?:{'|'.join(TONES)})(?= (?:{colours})\b)|{words})\b", repl, text), n
 
 
 def main() -> int:

@@ -40,7 +40,7 @@ def tiny_v3_dir(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="session")
 def tiny_v4_dir(tmp_path_factory) -> Path:
-    """The tiny houses of generator 4 (tiny-v4: windows, stairs, ceiling fixtures and 19 more kinds), built once."""
+    """The tiny houses of generator 4 (tiny-v4: windows, stairs, ceiling fixtures and 18 more kinds), built once."""
     from vlncl.scenes.sets import build_set
 
     return build_set("tiny-v4", tmp_path_factory.mktemp("scenes") / "tiny-v4", workers=2, progress=False)

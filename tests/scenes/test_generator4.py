@@ -1,4 +1,4 @@
-"""Generator 4 (tiny-v4, default-v5): windows on the walls that face outside, a staircase, ceiling fixtures and 19
+"""Generator 4 (tiny-v4, default-v5): windows on the walls that face outside, a staircase, ceiling fixtures and 18
 more kinds, in houses that pass every structural check."""
 
 from __future__ import annotations

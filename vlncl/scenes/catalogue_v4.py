@@ -1,4 +1,4 @@
-"""Generator 4's new things: windows on the outside walls, a staircase, ceiling fixtures and 19 more kinds.
+"""Generator 4's new things: windows on the outside walls, a staircase, ceiling fixtures and 18 more kinds (22 in all).
 
 Human route instructions name what a house is built of as much as what stands in it: R2R's writers
 say "the window", "the stairs", "the kitchen island", "the ceiling fan", "the chandelier". Generator 3's

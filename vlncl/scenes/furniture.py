@@ -469,7 +469,7 @@ ADDED_V3: dict[str, list[tuple[str, str, float]]] = {
 ROOM_FURNITURE_V3 = {room: ROOM_FURNITURE_V2[room] + ADDED_V3.get(room, []) for room in ROOM_FURNITURE_V2}
 
 # Generator 4 (tiny-v4, default-v5): generator 3's rooms, and after their pieces windows on the walls that face
-# outside ("outer"), ceiling fixtures, a staircase and 19 more kinds of things (vlncl.scenes.catalogue_v4),
+# outside ("outer"), ceiling fixtures, a staircase, kitchen islands and 17 more kinds of things (vlncl.scenes.catalogue_v4),
 # none of them required. The big pieces come first, so the small ones fill what is left.
 ADDED_V4: dict[str, list[tuple[str, str, float]]] = {
     "bedroom": [("window", "outer", 0.9), ("window", "outer", 0.3), ("ceiling_fan", "center", 0.35),
