@@ -27,7 +27,7 @@ main: setup
 
 # A quick look: build the default scene set and draw one of its houses. DEMO_SCENES is where
 # build-scenes --set default writes (WORKDIR/scenes/<version>-seed0); tests/test_cli.py checks they agree.
-DEMO_SCENES := $(WORKDIR)/scenes/default-v3-seed0
+DEMO_SCENES := $(WORKDIR)/scenes/default-v5-seed0
 demo: setup
 	$(BIN)/vlncl build-scenes --set default --workdir $(WORKDIR) --workers 2
 	$(BIN)/vlncl show-scene --scenes $(DEMO_SCENES) --scene house00 --out $(WORKDIR)/house00_map.png

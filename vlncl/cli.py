@@ -684,8 +684,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser("build-scenes", help="build a procedural scene set, or a scene from your own mesh",
                        description="Build a versioned procedural scene set (--set) or turn a mesh into a scene (--from-mesh).")
-    b.add_argument("--set", help="scene set name: tiny (tiny-v2), default (default-v3), or an earlier version kept buildable: "
-                   "tiny-v1, default-v2, default-v1 (default: default)")
+    b.add_argument("--set", help="scene set name: tiny (tiny-v2), default (default-v5), tiny-v3, tiny-v4, or an earlier version "
+                   "kept buildable: default-v4, default-v3, tiny-v1, default-v2, default-v1 (default: default)")
     b.add_argument("--out", help="output folder (default: WORKDIR/scenes/<version>-seed<N>)")
     b.add_argument("--seed", type=count(0), help="set seed (default: the set's own, 0)")
     b.add_argument("--workers", type=count(0, 64), default=0, help="parallel build processes (default: 1)")
@@ -758,8 +758,8 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--train-per-scene", type=count(1), help="train paths per seen scene (default 60; tiny 30)")
     e.add_argument("--val-seen-per-scene", type=count(1), help="val_seen paths per seen scene (default 12; tiny 8)")
     e.add_argument("--unseen-per-scene", type=count(1), help="paths per val_unseen / test_unseen scene (default 40; tiny 20)")
-    e.add_argument("--episode-version", type=int, choices=(1, 2, 3, 4, 5), help="the instruction generator: 1 (the "
-                   "default today), 2 (colours and materials, unique references, relations, ordinals, distances; see "
+    e.add_argument("--episode-version", type=int, choices=(1, 2, 3, 4, 5), help="the instruction generator (default: the "
+                   "preset's: 5 for default and paper, 1 for tiny): 1 (the first), 2 (colours and materials, unique references, relations, ordinals, distances; see "
                    "README 'Episodes'), 3 (version 2's claims in a larger vocabulary), 4 (version 3 with room shapes, "
                    "object sizes, distances in feet, more frames, R2R's length) or 5 (version 4 with turns in degrees "
                    "and on the clock, groups of objects, the end of a hallway, the last doorway, more frames); the "

@@ -24,12 +24,15 @@ class Preset:
     scene_set: str  # registered scene set
     resolution: int  # rendered view size, pixels
     vfov: float = 60.0  # degrees
+    episode_version: int = 1  # the instruction generator its episodes are made with (vlncl.data.episodes)
 
 
+# default and paper: generator 4's houses (default-v5) with episode version 5, the language that needs looking;
+# tiny stays on the committed tiny-v2 set and version 1, which the tests' golden files pin.
 PRESETS = {
     "tiny": Preset("tiny", "tiny", 64),
-    "default": Preset("default", "default", 128),
-    "paper": Preset("paper", "default", 224),
+    "default": Preset("default", "default", 128, episode_version=5),
+    "paper": Preset("paper", "default", 224, episode_version=5),
 }
 
 
@@ -60,13 +63,12 @@ def scenes_for(preset: Preset, workdir: str | Path, progress: bool = True, built
 
 
 def data_path(workdir: str | Path, scenes_name: str, preset: str, seed: int, version: int | None = None) -> Path:
-    """Default episode folder, keyed by the scene set, the preset, the seed and the episode version (default: today's).
+    """Default episode folder, keyed by the scene set, the preset, the seed and the episode version (default: the
+    preset's).
 
     Version 1 episodes keep the unversioned name they had before episodes were versioned.
     """
-    from .data.episodes import EPISODE_VERSION
-
-    version = EPISODE_VERSION if version is None else version
+    version = get_preset(preset).episode_version if version is None else version
     tag = "" if version == 1 else f"-e{version}"
     return Path(workdir) / "data" / f"{scenes_name}-{preset}-seed{seed}{tag}"
 

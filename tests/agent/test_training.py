@@ -242,6 +242,10 @@ def test_word_dropout_hides_only_words_and_changes_training(setup, tmp_path):
     a = train(mcfg, _cfg(iterations=3), env, tok, eps, tmp_path / "a.pt", progress=False)["model"]
     b = train(mcfg, _cfg(iterations=3, word_dropout=0.3), env, tok, eps, tmp_path / "b.pt", progress=False)["model"]
     assert any(not torch.equal(x, y) for x, y in zip(a.state_dict().values(), b.state_dict().values()))
+    # a blind run has no words to drop: with or without dropout it is the same run
+    a = train(mcfg, _cfg(iterations=3, blind=True), env, tok, eps, tmp_path / "ab.pt", progress=False)["model"]
+    b = train(mcfg, _cfg(iterations=3, blind=True, word_dropout=0.3), env, tok, eps, tmp_path / "bb.pt", progress=False)["model"]
+    assert all(torch.equal(x, y) for x, y in zip(a.state_dict().values(), b.state_dict().values()))
 
 
 def test_word_dropout_out_of_range_is_refused(tmp_path, capsys):

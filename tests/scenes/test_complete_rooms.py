@@ -14,7 +14,8 @@ import pytest
 from vlncl.scenes.furniture import REQUIRED_CATEGORIES, ROOM_FURNITURE_V2
 from vlncl.scenes.sets import get_set, registered_sets
 
-NEW_SETS = [n for n in registered_sets() if get_set(n).generator >= 2]
+# Each set once ("default" is another name of default-v5).
+NEW_SETS = [n for n in registered_sets() if get_set(n).generator >= 2 and n != "default"]
 
 
 def _incomplete(scene_dir: Path) -> list[str]:
@@ -30,10 +31,10 @@ def _incomplete(scene_dir: Path) -> list[str]:
 
 def test_every_room_type_has_required_pieces():
     assert set(REQUIRED_CATEGORIES) == set(ROOM_FURNITURE_V2)
-    assert {"tiny", "default"} <= set(NEW_SETS)
+    assert {"tiny", "default-v3", "default-v5"} <= set(NEW_SETS) and get_set("default") is get_set("default-v5")
 
 
-# The default set's 64 houses take 100 s to build on 2 cores, so the test builds a fixed sample of them:
+# default-v3's 64 houses take 100 s to build on 2 cores, so the test builds a fixed sample of them:
 # houses whose first floor plan could not hold their required furniture (plans 1 and 2: measured on
 # default-v3 seed 0, where 9 of 64 houses need another plan) and houses built on their first plan.
 # `make main` builds the whole set, and build_house itself refuses a plan with a missing required piece.
@@ -52,13 +53,13 @@ def test_every_house_is_complete(name, tmp_path, tiny_dir, request):
 
         d = tmp_path / name
         params = {p.scene_id: p for p in s.house_params(s.seed)}
-        # the default sample, or (default-v4, default-v5: generators 3 and 4 on the default seeds) its first two houses
-        ids = [sid for sid in DEFAULT_SAMPLE if sid in params] if name == "default" else list(params)[:2]
+        # default-v3's sample, or (default-v4, default-v5: generators 3 and 4 on the same seeds) the first two houses
+        ids = [sid for sid in DEFAULT_SAMPLE if sid in params] if name == "default-v3" else list(params)[:2]
         plans = {}
         for sid in ids:
             (d / sid).mkdir(parents=True)
             plans[sid] = build_house(params[sid], d / sid)["plan"]
-        if name == "default":  # the sample still holds the replanned houses it was chosen for
+        if name == "default-v3":  # the sample still holds the replanned houses it was chosen for
             assert plans == DEFAULT_SAMPLE
     problems = [p for sid in ids for p in _incomplete(d / sid)]
     assert problems == [], f"{len(problems)} incomplete rooms in {s.version}, e.g. {problems[:5]}"

@@ -14,11 +14,18 @@ from ..config import data_path, features_path, get_preset, scenes_for
 from ..errors import VlnclError
 from ..io import holds_lock
 
-# Per-preset sizes of the model and the training budget.
+# Per-preset sizes of the model, the training budget and the loss weights (LossWeights' defaults where unnamed).
+# default and paper: the recipe measured on default-v5 with episode version 5 (README "Language"): the
+# candidate-attribute loss (weight 1) and word dropout 0.1, and for default 1800 iterations, where the agent
+# leans on the instruction (900 left it at 1.14x the instruction-blind agent on default-v3).
 PRESET_TRAIN = {
     "tiny": dict(model=dict(hidden=64, heads=4, text_layers=1, cross_layers=2), train=dict(iterations=60, batch_size=8, eval_every=30, eval_episodes=60, ckpt_every=30)),
-    "default": dict(model=dict(hidden=128, heads=4, text_layers=2, cross_layers=2), train=dict(iterations=900, batch_size=16, eval_every=450, eval_episodes=150, ckpt_every=50)),
-    "paper": dict(model=dict(hidden=256, heads=8, text_layers=3, cross_layers=4), train=dict(iterations=20000, batch_size=32, eval_every=1000, eval_episodes=0, ckpt_every=500)),
+    "default": dict(model=dict(hidden=128, heads=4, text_layers=2, cross_layers=2),
+                    train=dict(iterations=1800, batch_size=16, eval_every=450, eval_episodes=150, ckpt_every=50,
+                               word_dropout=0.1), weights=dict(attr=1.0)),
+    "paper": dict(model=dict(hidden=256, heads=8, text_layers=3, cross_layers=4),
+                  train=dict(iterations=20000, batch_size=32, eval_every=1000, eval_episodes=0, ckpt_every=500,
+                             word_dropout=0.1), weights=dict(attr=1.0)),
 }
 
 
@@ -253,6 +260,19 @@ def split_overrides(sets: dict) -> tuple[dict, dict, dict]:
     return out["model"], out["train"], out["weights"]
 
 
+def preset_train_config(preset: str, t_set: dict | None = None, w_set: dict | None = None, seed: int = 0,
+                        blind: bool = False, iterations: int | None = None):
+    """The preset's :class:`TrainConfig` (its budget, word dropout and loss weights), with ``--set`` overrides
+    (``t_set``, ``w_set``: from :func:`split_overrides`) on top."""
+    from .rollout import LossWeights
+    from .trainer import TrainConfig
+
+    sizes = PRESET_TRAIN[preset]
+    return TrainConfig(**{**sizes["train"], **(t_set or {}), "seed": seed, "blind": blind,
+                          **({"iterations": iterations} if iterations else {}),
+                          "weights": LossWeights(**{**sizes.get("weights", {}), **(w_set or {})})})
+
+
 @holds_lock("out", "train-base")
 def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool = False, iterations: int | None = None,
                observations: str = "store", progress: bool = True, frame: str | None = None,
@@ -266,14 +286,12 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
     from ..data.r2r import load_episodes
     from ..data.tokenizer import Tokenizer
     from .model import ModelConfig
-    from .rollout import LossWeights
-    from .trainer import TrainConfig, train
+    from .trainer import train
 
     sizes = PRESET_TRAIN[preset]
     m_set, t_set, w_set = split_overrides(sets or {})
     try:
-        tcfg = TrainConfig(**{**sizes["train"], **t_set, "seed": seed, "blind": blind,
-                              **({"iterations": iterations} if iterations else {}), "weights": LossWeights(**w_set)})
+        tcfg = preset_train_config(preset, t_set, w_set, seed, blind, iterations)
         env = build_env(inp, observations, tcfg.max_actions)
         tok = Tokenizer.load(inp.data / "vocab.txt")
         from .attributes import ATTRIBUTES

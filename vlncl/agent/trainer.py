@@ -435,7 +435,8 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
         torch.manual_seed(int(rng.integers(2**31)) + rank)
         nav.train()
         try:
-            tokens = drop_words(encode_batch(tok, mine, cfg.blind, "cpu"), tok, cfg.word_dropout, gen)
+            # A blind run's instruction has no words to drop: no draw, so it is the same run with or without dropout.
+            tokens = drop_words(encode_batch(tok, mine, cfg.blind, "cpu"), tok, 0.0 if cfg.blind else cfg.word_dropout, gen)
             loss, logs = step_loss(env, batcher, mine, tokens, dists, cfg.weights, gen)
         except FloatingPointError:
             loss, logs = torch.tensor(float("nan")), {}

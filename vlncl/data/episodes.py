@@ -29,7 +29,7 @@ from .instructions import generate
 from .tokenizer import Tokenizer
 
 SPLITS = ("train", "val_seen", "val_unseen", "test_unseen")
-EPISODE_VERSION = 1  # the default version; recorded in episodes.json; bumped whenever the generator's output changes
+EPISODE_VERSION = 1  # an EpisodeConfig's own default (the presets name theirs); recorded in episodes.json
 # Versions that make-episodes can still write: 1, the first generator (vlncl.data.instructions); 2, the richer
 # language with attributes, unique references, relations, ordinals and distances (vlncl.data.language); 3, the
 # same claims in a larger vocabulary (vlncl.data.language.LEX3: synonyms, frames, spellings); 4, room shapes, object
@@ -56,9 +56,14 @@ class EpisodeConfig:
 
     @classmethod
     def for_preset(cls, preset: str, seed: int = 0) -> "EpisodeConfig":
+        """The preset's sizes and its episode version (:attr:`vlncl.config.Preset.episode_version`)."""
+        from ..config import get_preset
+
+        version = get_preset(preset).episode_version
         if preset == "tiny":
-            return cls(train_per_scene=30, val_seen_per_scene=8, unseen_per_scene=20, min_edges=3, min_length=4.0, seed=seed)
-        return cls(seed=seed)
+            return cls(train_per_scene=30, val_seen_per_scene=8, unseen_per_scene=20, min_edges=3, min_length=4.0,
+                       seed=seed, version=version)
+        return cls(seed=seed, version=version)
 
 
 def episode_version(data_dir: str | Path) -> int:

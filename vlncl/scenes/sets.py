@@ -74,14 +74,16 @@ class SceneSet:
 _REGISTRY: dict[str, SceneSet] = {}
 
 
-def register(s: SceneSet) -> SceneSet:
-    if s.name in _REGISTRY:
-        raise ValueError(f"scene set {s.name!r} is already registered")
+def register(s: SceneSet, key: str | None = None) -> SceneSet:
+    """Register ``s`` under ``key`` (default: its name; the name is what its scene_set.json records)."""
+    key = key or s.name
+    if key in _REGISTRY:
+        raise ValueError(f"scene set {key!r} is already registered")
     if sum(s.split_sizes) != s.n_houses:
         raise ValueError(f"scene set {s.name!r}: split sizes {s.split_sizes} do not add up to {s.n_houses}")
     if s.split_pool and not (0 < s.n_houses - s.split_pool <= s.split_sizes[0]):
         raise ValueError(f"scene set {s.name!r}: split_pool {s.split_pool} leaves more extra houses than seen ones")
-    _REGISTRY[s.name] = s
+    _REGISTRY[key] = s
     return s
 
 
@@ -100,20 +102,23 @@ def registered_sets() -> list[str]:
 # tiny: 5 small houses that build in seconds, for tests (2 seen, 2 val_unseen, 1 test_unseen).
 # v2 = generator 2: floors closed under the walls, complete rooms, hallway furniture and wall decor.
 register(SceneSet("tiny", "tiny-v2", 5, (2, 2, 1), rooms=(4, 5), area_scale=0.85, prefix="tiny", generator=2))
-# default: the CPU benchmark, 64 houses of 4-10 rooms. v3 = v2's seeds, sizes and split with generator 2
-# (a house whose required furniture does not fit its first floor plan gets another plan, so it may differ).
-register(SceneSet("default", "default-v3", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house", split_pool=40,
-                  generator=2))
+# default-v3: the CPU benchmark until generator 4, 64 houses of 4-10 rooms: v2's seeds, sizes and split with
+# generator 2 (a house whose required furniture does not fit its first floor plan gets another plan, so it may differ).
+# It keeps the name "default" that its folders' scene_set.json records, so runs made on them still match.
+register(SceneSet("default", "default-v3", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house",
+                  split_pool=40, generator=2), key="default-v3")
 # Generator 3: the same seeds, sizes and splits with 17 more kinds of furniture and decor (mirrors, dressers,
 # fireplaces, clocks, radiators...; vlncl.scenes.catalogue_v3), for a richer language. Not the default yet.
 register(SceneSet("tiny-v3", "tiny-v3", 5, (2, 2, 1), rooms=(4, 5), area_scale=0.85, prefix="tiny", generator=3))
 register(SceneSet("default-v4", "default-v4", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house",
                   split_pool=40, generator=3))
 # Generator 4: the same seeds, sizes and splits with windows on the walls that face outside, staircases, ceiling
-# fans, chandeliers, kitchen islands and 17 more kinds (vlncl.scenes.catalogue_v4). Not the default yet.
+# fans, chandeliers, kitchen islands and 17 more kinds (vlncl.scenes.catalogue_v4).
 register(SceneSet("tiny-v4", "tiny-v4", 5, (2, 2, 1), rooms=(4, 5), area_scale=0.85, prefix="tiny", generator=4))
+# default (= default-v5): the CPU benchmark, 64 houses of 4-10 rooms (48 seen, 8 val_unseen, 8 test_unseen).
 register(SceneSet("default-v5", "default-v5", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house",
                   split_pool=40, generator=4))
+register(get_set("default-v5"), key="default")
 # The earlier versions, kept buildable (generator 1, byte-identical) to reproduce their published results.
 # tiny-v1: the first test set. default-v2 = v1's 40 houses (same houses, val/test split and episodes) plus 24
 # more training houses: trained on v1's 24, the base agent reached 29.9 SR on val_unseen; on v2's 48, 35.9
