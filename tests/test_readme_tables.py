@@ -51,3 +51,20 @@ def test_the_readme_table_is_the_report_of_the_committed_runs(header, folder, co
             if s["n"] > 1:  # mean ± sample std, the std printed like the mean but unsigned
                 want += " ± " + form.replace("+", "").format(s["std"])
             assert re.sub(r"\s+", " ", cell) == want, (folder, method, metric, cell, want)
+
+
+# The base agent's tables of the current benchmark: what vlncl.report.base_agent_table prints from the committed
+# evaluations (bench/base_agent_eval.py), verbatim.
+BASE_AGENT = ["results/base-agent/default-v5-e5.json"]
+
+
+@pytest.mark.parametrize("path", BASE_AGENT)
+def test_the_readme_base_agent_table_is_the_committed_evaluation(path):
+    import json
+
+    from vlncl.report import base_agent_table
+
+    doc = json.loads((ROOT / path).read_text())
+    table = base_agent_table(doc)
+    assert table.count("\n|") == 7 and "full over blind" in table  # the header, its rule and six rows, then the ratio
+    assert table in (ROOT / "README.md").read_text(), f"the README does not show {path} as base_agent_table prints it"

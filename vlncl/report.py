@@ -353,6 +353,35 @@ def table_paired(results: list[dict]) -> str:
     return "\n".join(lines)
 
 
+BASE_AGENTS = (("full", "full"), ("blind", "instruction-blind"), ("random", "random walk (5 steps)"))
+BASE_COLUMNS = ("tl", "ne", "osr", "sr", "spl", "ndtw")
+
+
+def base_agent_table(doc: dict) -> str:
+    """The README's base-agent table from a ``bench/base_agent_eval.py`` file: each agent and val split, the metric's
+    mean over seeds (± sample std with several), then the full agent's val_unseen SR over the blind agent's
+    per seed and the full-minus-blind paired difference with its 95% t-interval."""
+    seeds = sorted(doc["agents"]["full"], key=int)
+    lines = ["| agent | split | TL | NE | OSR | SR | SPL | nDTW |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for key, label in BASE_AGENTS:
+        for split in ("val_seen", "val_unseen"):
+            cells = []
+            for col in BASE_COLUMNS:
+                m, sd, n = _stat([doc["agents"][key][s][split]["metrics"][col] for s in seeds])
+                cell = f"{m:.1f}" + (f" ± {sd:.1f}" if n > 1 else "")
+                cells.append(f"**{cell}**" if col == "sr" and key == "full" else cell)
+            lines.append(f"| {label} | {split} | " + " | ".join(cells) + " |")
+    sr = {k: [doc["agents"][k][s]["val_unseen"]["metrics"]["sr"] for s in seeds] for k in ("full", "blind")}
+    ratios = ", ".join(f"seed {s}: {f / b:.2f}x" for s, f, b in zip(seeds, sr["full"], sr["blind"]))
+    diff = [f - b for f, b in zip(sr["full"], sr["blind"])]
+    m, sd, n = _stat(diff)
+    ci = interval(diff)
+    lines += ["", f"full over blind, val_unseen SR: {ratios}; mean of the seeds {np.mean(sr['full']) / np.mean(sr['blind']):.2f}x"
+              f" ({np.mean(sr['full']):.1f} against {np.mean(sr['blind']):.1f}); full minus blind {m:+.1f}"
+              + (f" ± {sd:.1f}, 95% interval [{ci[0]:+.1f}, {ci[1]:+.1f}]" if ci else "") + f" (n = {n})"]
+    return "\n".join(lines)
+
+
 def summary_rows(results: list[dict]) -> list[dict]:
     """One row per (method, split): mean, std and n over seeds of every scalar the tables show.
 

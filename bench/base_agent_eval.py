@@ -1,0 +1,85 @@
+"""The base agent's table: full, instruction-blind and random-walk agents on the full val splits, over seeds.
+
+Each checkpoint is evaluated with ``vlncl evaluate`` (greedy, every instruction of val_seen and val_unseen);
+the random walk once per seed. The output JSON keeps every run's metrics, the per-seed ratio of the full
+agent's val_unseen SR over the blind agent's (full and blind paired by seed), and the training recipe;
+``vlncl.report.base_agent_table`` prints the README's table from it (``tests/test_readme_tables.py`` checks
+that the README shows what it prints).
+
+    python bench/base_agent_eval.py --full runs/base-seed0/model.pt --blind runs/blind-seed0/model.pt \
+        [--full ... --blind ...] --data DATA --scenes SCENES --workdir W --out results/base-agent/NAME.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+SPLITS = ("val_seen", "val_unseen")
+
+
+def evaluate(checkpoint: str, split: str, a, seed: int, tmp: Path) -> dict:
+    out = tmp / f"{Path(checkpoint).parent.name}-{split}-{seed}.json"
+    cmd = [sys.executable, "-m", "vlncl.cli", "evaluate", "--checkpoint", checkpoint, "--split", split, "--out", str(out),
+           "--data", a.data, "--scenes", a.scenes, "--workdir", a.workdir, "--preset", a.preset, "--seed", str(seed),
+           "-q"] + (["--features", a.features] if a.features else []) + (["--threads", str(a.threads)] if a.threads else [])
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    doc = json.loads(out.read_text())
+    return {"instructions": len(doc["trajectories"]), "metrics": {k: round(v, 3) for k, v in sorted(doc["metrics"].items())}}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--full", action="append", required=True, help="a full agent's checkpoint, one per seed")
+    ap.add_argument("--blind", action="append", required=True, help="the blind agent of the same seed, in the same order")
+    ap.add_argument("--data", required=True)
+    ap.add_argument("--scenes", required=True)
+    ap.add_argument("--features")
+    ap.add_argument("--workdir", default="vlncl-work")
+    ap.add_argument("--preset", default="default")
+    ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    if len(a.full) != len(a.blind):
+        ap.error("give one --blind per --full")
+    import torch
+
+    from vlncl.data.episodes import episode_version
+    from vlncl.io import atomic_write_json
+
+    agents: dict = {"full": {}, "blind": {}, "random": {}}
+    recipe = {}
+    with tempfile.TemporaryDirectory() as d:
+        for full, blind in zip(a.full, a.blind):
+            st = {k: torch.load(p, map_location="cpu", weights_only=True) for k, p in (("full", full), ("blind", blind))}
+            seeds = {k: s["train_config"]["seed"] for k, s in st.items()}
+            if seeds["full"] != seeds["blind"] or st["blind"]["train_config"].get("blind") is not True:
+                raise SystemExit(f"{blind}: not the blind agent of {full}'s seed ({seeds})")
+            seed = seeds["full"]
+            for k, p in (("full", full), ("blind", blind)):
+                agents[k][str(seed)] = {"checkpoint": str(p), "iterations": st[k]["step"],
+                                        **{sp: evaluate(p, sp, a, seed, Path(d)) for sp in SPLITS}}
+            agents["random"][str(seed)] = {sp: evaluate("random", sp, a, seed, Path(d)) for sp in SPLITS}
+            recipe = {k: v for k, v in st["full"]["train_config"].items() if k not in ("seed", "blind")}
+            print(f"seed {seed}: full {agents['full'][str(seed)]['val_unseen']['metrics']['sr']:.1f}, blind "
+                  f"{agents['blind'][str(seed)]['val_unseen']['metrics']['sr']:.1f} SR on val_unseen", flush=True)
+    sets = json.loads((Path(a.scenes) / "scene_set.json").read_text())
+    ratios = {s: agents["full"][s]["val_unseen"]["metrics"]["sr"] / agents["blind"][s]["val_unseen"]["metrics"]["sr"]
+              for s in agents["full"]}
+    doc = {"benchmark": sets["version"], "episode_version": episode_version(a.data), "preset": a.preset,
+           "how": "python bench/base_agent_eval.py (vlncl evaluate --checkpoint {full|blind|random} --split "
+                  "{val_seen,val_unseen}, every instruction)",
+           "train": recipe, "agents": agents, "full_over_blind_val_unseen": {s: round(r, 4) for s, r in ratios.items()}}
+    atomic_write_json(Path(a.out), doc)
+    from vlncl.report import base_agent_table
+
+    print(base_agent_table(doc))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
