@@ -29,7 +29,26 @@ def evaluate(checkpoint: str, split: str, a, seed: int, tmp: Path) -> dict:
            "-q"] + (["--features", a.features] if a.features else []) + (["--threads", str(a.threads)] if a.threads else [])
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     doc = json.loads(out.read_text())
-    return {"instructions": len(doc["trajectories"]), "metrics": {k: round(v, 3) for k, v in sorted(doc["metrics"].items())}}
+    return {"instructions": len(doc["trajectories"]), "metrics": {k: round(v, 3) for k, v in sorted(doc["metrics"].items())},
+            "sr_by_edges": by_edges(doc["trajectories"], split, a)}
+
+
+def by_edges(trajectories: list[dict], split: str, a) -> dict:
+    """SR (and the instruction count) by the reference path's number of edges."""
+    from vlncl.data.r2r import Graphs
+    from vlncl.metrics import Geodesic, success
+
+    graphs = Graphs(a.scenes)
+    eps = {str(e["path_id"]): e for e in json.loads((Path(a.data) / f"R2R_{split}.json").read_text())}
+    dists, out = {}, {}
+    for t in trajectories:
+        e = eps[t["instr_id"].rsplit("_", 1)[0]]
+        if e["scan"] not in dists:
+            dists[e["scan"]] = Geodesic(graphs[e["scan"]])
+        walk = [v[0] if isinstance(v, list) else v for v in t["trajectory"]]
+        n, hits = out.get(str(len(e["path"]) - 1), (0, 0))
+        out[str(len(e["path"]) - 1)] = (n + 1, hits + success(dists[e["scan"]], walk, e["path"][-1]))
+    return {k: {"instructions": n, "sr": round(100 * h / n, 3)} for k, (n, h) in sorted(out.items(), key=lambda x: int(x[0]))}
 
 
 def main() -> int:
