@@ -20,8 +20,8 @@ $(STAMP): pyproject.toml constraints.txt
 	@touch $(STAMP)
 
 # The main job: Dual-SR over the val_unseen task domains of the default benchmark. It builds whatever is
-# missing first (scenes, features, episodes, the base agent) and ends with each stage's wall time:
-# 22 min 19 s on 2 cores from a fresh clone, 3 min 52 s with everything but the continual run cached (README).
+# missing first (scenes, features, episodes, the base agent) and ends with each stage's wall time. On the
+# default benchmark, 5 min 09 s on 2 cores with everything but the continual run cached (README).
 main: setup
 	$(BIN)/vlncl run-continual --domains val_unseen --workdir $(WORKDIR)
 
