@@ -542,7 +542,8 @@ def plot_st_la(results: list[dict], out: Path) -> list[Path]:
         ax.set_ylabel("ST (percentage points)")
         ax.set_title(f"{s}: seen transfer against learning accuracy" + (f"\n{tag}" if tag else ""), fontsize=9)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=6, ncol=2)
+        if ax.get_legend_handles_labels()[0]:  # no method with both LA and ST (e.g. one domain): no legend
+            ax.legend(fontsize=6, ncol=2)
         fig.tight_layout()
         f = out / f"st_vs_la_{s}.png"
         _save(fig, f)
