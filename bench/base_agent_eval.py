@@ -13,6 +13,7 @@ that the README shows what it prints).
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import subprocess
 import sys
@@ -33,21 +34,29 @@ def evaluate(checkpoint: str, split: str, a, seed: int, tmp: Path) -> dict:
             "sr_by_edges": by_edges(doc["trajectories"], split, a)}
 
 
+@functools.lru_cache(maxsize=None)
+def _geodesic(scenes: str, scan: str):
+    from vlncl.data.r2r import Graphs
+    from vlncl.metrics import Geodesic
+
+    return Geodesic(Graphs(scenes)[scan])
+
+
+@functools.lru_cache(maxsize=None)
+def _episodes(data: str, split: str) -> dict:
+    return {str(e["path_id"]): e for e in json.loads((Path(data) / f"R2R_{split}.json").read_text())}
+
+
 def by_edges(trajectories: list[dict], split: str, a) -> dict:
     """SR (and the instruction count) by the reference path's number of edges."""
-    from vlncl.data.r2r import Graphs
-    from vlncl.metrics import Geodesic, success
+    from vlncl.metrics import success
 
-    graphs = Graphs(a.scenes)
-    eps = {str(e["path_id"]): e for e in json.loads((Path(a.data) / f"R2R_{split}.json").read_text())}
-    dists, out = {}, {}
+    eps, out = _episodes(a.data, split), {}
     for t in trajectories:
         e = eps[t["instr_id"].rsplit("_", 1)[0]]
-        if e["scan"] not in dists:
-            dists[e["scan"]] = Geodesic(graphs[e["scan"]])
         walk = [v[0] if isinstance(v, list) else v for v in t["trajectory"]]
         n, hits = out.get(str(len(e["path"]) - 1), (0, 0))
-        out[str(len(e["path"]) - 1)] = (n + 1, hits + success(dists[e["scan"]], walk, e["path"][-1]))
+        out[str(len(e["path"]) - 1)] = (n + 1, hits + success(_geodesic(a.scenes, e["scan"]), walk, e["path"][-1]))
     return {k: {"instructions": n, "sr": round(100 * h / n, 3)} for k, (n, h) in sorted(out.items(), key=lambda x: int(x[0]))}
 
 
@@ -65,6 +74,13 @@ def main() -> int:
     a = ap.parse_args()
     if len(a.full) != len(a.blind):
         ap.error("give one --blind per --full")
+    from vlncl.errors import VlnclError
+    from vlncl.io import check_own_file, read_json
+
+    try:  # a file there that this script did not write is refused before any work
+        check_own_file(a.out, "base_agent_eval", lambda p: {"agents", "full_over_blind_val_unseen"} <= set(read_json(p, "table")))
+    except VlnclError as e:
+        raise SystemExit(f"base_agent_eval: error: {e}") from None
     import torch
 
     from vlncl.data.episodes import episode_version

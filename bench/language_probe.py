@@ -73,6 +73,15 @@ def main() -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--out")
     a = ap.parse_args()
+    if a.out:  # a file there that this probe did not write is refused before any work
+        from vlncl.io import check_own_file, read_json
+
+        from vlncl.errors import VlnclError
+
+        try:
+            check_own_file(a.out, "language_probe", lambda p: {"full_sr", "probed_instructions"} <= set(read_json(p, "probe")))
+        except VlnclError as e:
+            raise SystemExit(f"language_probe: error: {e}") from None
     inp = prepare(a.preset, a.workdir, a.scenes, data=a.data, progress=False)
     env = build_env(inp)
     tok = Tokenizer.load(Path(a.data) / "vocab.txt")

@@ -71,11 +71,14 @@ def drop_words(tokens: torch.Tensor, tok, p: float, generator: torch.Generator) 
 
     A regulariser against leaning on a few words (a common one in VLN training): the agent must
     follow an instruction with some of its words missing, so it learns to use the rest. No draw is
-    made at ``p == 0``, so a run without it is unchanged.
+    made at ``p == 0`` or where there are no words (a blind run's blanked instructions), so such a run
+    is the same as one without dropout.
     """
     if p <= 0:
         return tokens
     words = (tokens != tok.pad_id) & (tokens != tok.cls_id) & (tokens != tok.sep_id)
+    if not words.any():
+        return tokens
     hit = torch.rand(tokens.shape, generator=generator) < p
     return torch.where(words & hit, torch.full_like(tokens, tok.unk_id), tokens)
 
@@ -435,8 +438,7 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
         torch.manual_seed(int(rng.integers(2**31)) + rank)
         nav.train()
         try:
-            # A blind run's instruction has no words to drop: no draw, so it is the same run with or without dropout.
-            tokens = drop_words(encode_batch(tok, mine, cfg.blind, "cpu"), tok, 0.0 if cfg.blind else cfg.word_dropout, gen)
+            tokens = drop_words(encode_batch(tok, mine, cfg.blind, "cpu"), tok, cfg.word_dropout, gen)
             loss, logs = step_loss(env, batcher, mine, tokens, dists, cfg.weights, gen)
         except FloatingPointError:
             loss, logs = torch.tensor(float("nan")), {}

@@ -108,7 +108,7 @@ register(SceneSet("tiny", "tiny-v2", 5, (2, 2, 1), rooms=(4, 5), area_scale=0.85
 register(SceneSet("default", "default-v3", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house",
                   split_pool=40, generator=2), key="default-v3")
 # Generator 3: the same seeds, sizes and splits with 17 more kinds of furniture and decor (mirrors, dressers,
-# fireplaces, clocks, radiators...; vlncl.scenes.catalogue_v3), for a richer language. Not the default yet.
+# fireplaces, clocks, radiators...; vlncl.scenes.catalogue_v3), for a richer language.
 register(SceneSet("tiny-v3", "tiny-v3", 5, (2, 2, 1), rooms=(4, 5), area_scale=0.85, prefix="tiny", generator=3))
 register(SceneSet("default-v4", "default-v4", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house",
                   split_pool=40, generator=3))
