@@ -14,8 +14,9 @@ import pytest
 from vlncl.scenes.furniture import REQUIRED_CATEGORIES, ROOM_FURNITURE_V2
 from vlncl.scenes.sets import get_set, registered_sets
 
-# Each set once ("default" is another name of default-v5).
-NEW_SETS = [n for n in registered_sets() if get_set(n).generator >= 2 and n != "default"]
+# Each set once ("default" is another name of default-v5; default-v6's first houses are default-v5's, which
+# tests/scenes/test_layout.py checks).
+NEW_SETS = [n for n in registered_sets() if get_set(n).generator >= 2 and n not in ("default", "default-v6")]
 
 
 def _incomplete(scene_dir: Path) -> list[str]:

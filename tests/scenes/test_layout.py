@@ -96,3 +96,14 @@ def test_split_pool_extends_a_set_with_seen_houses():
         from vlncl.scenes.sets import register
 
         register(SceneSet("bad", "bad-v1", 14, (2, 6, 6), rooms=(4, 6), area_scale=1.0, prefix="x", split_pool=10))
+
+
+def test_default_v6_is_default_v5_with_48_more_training_houses():
+    # The same house ids (house07, not house007, past 100 houses), seeds, room counts and val/test split, so the
+    # episodes of the first 64 houses are the same too (each house's episode stream is seeded by its index).
+    v5, v6 = get_set("default-v5"), get_set("default-v6")
+    assert v6.scene_ids()[:64] == v5.scene_ids() and v6.scene_ids()[-1] == "house111"
+    assert v6.house_params(0)[:64] == v5.house_params(0)
+    a, b = v5.splits(0), v6.splits(0)
+    assert b["val_unseen"] == a["val_unseen"] and b["test_unseen"] == a["test_unseen"]
+    assert b["seen"] == sorted(a["seen"] + [f"house{i}" for i in range(64, 112)]) and len(b["seen"]) == 96

@@ -44,9 +44,12 @@ class SceneSet:
     # and episodes this way (house i is generated from (seed, i) alone). 0: every house is dealt.
     split_pool: int = 0
     generator: int = 1  # the house generator's behaviour (see vlncl.scenes.builder.HouseParams.generator)
+    # Digits of the index in a scene id (0: as many as the largest index needs, at least 2). An extension past
+    # 100 houses keeps its older set's ids (house07, not house007) with 2, so its episodes stay the same too.
+    id_width: int = 0
 
     def scene_ids(self) -> list[str]:
-        width = max(2, len(str(self.n_houses - 1)))
+        width = self.id_width or max(2, len(str(self.n_houses - 1)))
         return [f"{self.prefix}{i:0{width}d}" for i in range(self.n_houses)]
 
     def house_params(self, seed: int) -> list[HouseParams]:
@@ -119,6 +122,10 @@ register(SceneSet("tiny-v4", "tiny-v4", 5, (2, 2, 1), rooms=(4, 5), area_scale=0
 register(SceneSet("default-v5", "default-v5", 64, (48, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house",
                   split_pool=40, generator=4))
 register(get_set("default-v5"), key="default")
+# default-v6: default-v5's 64 houses (the same houses, ids, val/test split and episodes) plus 48 more training
+# houses, 112 in all (96 seen): the lever that raised val_unseen SR from default-v1 to default-v2.
+register(SceneSet("default-v6", "default-v6", 112, (96, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house",
+                  split_pool=40, generator=4, id_width=2))
 # The earlier versions, kept buildable (generator 1, byte-identical) to reproduce their published results.
 # tiny-v1: the first test set. default-v2 = v1's 40 houses (same houses, val/test split and episodes) plus 24
 # more training houses: trained on v1's 24, the base agent reached 29.9 SR on val_unseen; on v2's 48, 35.9
