@@ -56,6 +56,18 @@ def _setup(a):
     return env, tok, sizes, mcfg, eps, base
 
 
+def _train_config(preset: str, sizes: dict, n: int):
+    """The preset's training recipe (its loss weights and word dropout too) for ``n`` iterations, without evaluation
+    or checkpoints; a commit older than ``preset_train_config`` gets its ``PRESET_TRAIN`` sizes, as it trained then."""
+    from vlncl.agent import pipeline
+    from vlncl.agent.trainer import TrainConfig
+
+    quiet = {"eval_every": 10**9, "ckpt_every": 10**9}
+    if hasattr(pipeline, "preset_train_config"):
+        return dataclasses.replace(pipeline.preset_train_config(preset, iterations=n), **quiet)
+    return TrainConfig(**{**sizes["train"], "iterations": n, **quiet})
+
+
 def _base_config(st: dict, base) -> "ModelConfig":
     """The base checkpoint's model config for this side's code.
 
@@ -78,11 +90,11 @@ def measure(a) -> dict:
     import vlncl
     from vlncl.agent.model import Navigator
     from vlncl.agent.rollout import Batcher
-    from vlncl.agent.trainer import TrainConfig, evaluate, load_checkpoint, train
+    from vlncl.agent.trainer import evaluate, load_checkpoint, train
 
     env, tok, sizes, mcfg, eps, base = _setup(a)
     rank = int(os.environ.get("RANK", "0"))
-    cfg = lambda n: TrainConfig(**{**sizes["train"], "iterations": n, "eval_every": 10**9, "ckpt_every": 10**9})  # noqa: E731
+    cfg = lambda n: _train_config(a.preset, sizes, n)  # noqa: E731
     with tempfile.TemporaryDirectory() as d:
         train(mcfg, cfg(3), env, tok, eps["train"], Path(d) / "warm.pt", progress=False)
         t = time.perf_counter()
@@ -147,10 +159,10 @@ def profile(a) -> None:
 
     from vlncl.agent.model import Navigator
     from vlncl.agent.rollout import Batcher
-    from vlncl.agent.trainer import TrainConfig, evaluate, load_checkpoint, train
+    from vlncl.agent.trainer import evaluate, load_checkpoint, train
 
     env, tok, sizes, mcfg, eps, base = _setup(a)
-    cfg = lambda n: TrainConfig(**{**sizes["train"], "iterations": n, "eval_every": 10**9, "ckpt_every": 10**9})  # noqa: E731
+    cfg = lambda n: _train_config(a.preset, sizes, n)  # noqa: E731
     st = load_checkpoint(base)
     mcfg_base = _base_config(st, base)
     model = Navigator(mcfg_base)

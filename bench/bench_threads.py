@@ -44,7 +44,7 @@ def child(a) -> None:
     torch.set_num_threads(a.threads)
     from vlncl.agent.model import ModelConfig
     from vlncl.agent.pipeline import PRESET_TRAIN, build_env, prepare
-    from vlncl.agent.trainer import TrainConfig, train
+    from vlncl.agent.trainer import train
     from vlncl.data.r2r import load_episodes
     from vlncl.data.tokenizer import Tokenizer
 
@@ -55,11 +55,12 @@ def child(a) -> None:
     mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim, **sizes["model"])
     eps = load_episodes(inp.data / "R2R_train.json", env.graphs)
     out = Path(a.scratch) / "model.pt"  # the parent's scratch folder: under torchrun rank 0 writes it and every rank resumes
-    base = {**sizes["train"], "seed": 0, "ckpt_every": 10**9}
-    train(mcfg, TrainConfig(**{**base, "iterations": 3}), env, tok, eps, out, progress=False)  # warm-up
+    from bench_agent import _train_config  # the preset's recipe, its loss weights and word dropout too
+
+    train(mcfg, _train_config(a.preset, sizes, 3), env, tok, eps, out, progress=False)  # warm-up
     if torch.distributed.is_initialized():
         torch.distributed.barrier()  # rank 0's checkpoint is written before any rank resumes from it
-    r = train(mcfg, TrainConfig(**{**base, "iterations": 3 + a.iterations}), env, tok, eps, out, progress=False)
+    r = train(mcfg, _train_config(a.preset, sizes, 3 + a.iterations), env, tok, eps, out, progress=False)
     if int(os.environ.get("RANK", "0")) == 0:
         print(json.dumps({"seconds": r["seconds"], "iterations": a.iterations}), flush=True)
 
