@@ -123,8 +123,8 @@ register(SceneSet("default-v5", "default-v5", 64, (48, 8, 8), rooms=(4, 10), are
                   split_pool=40, generator=4))
 register(get_set("default-v5"), key="default")
 # default-v6: default-v5's 64 houses (the same houses, ids, val/test split and episodes) plus 48 more training
-# houses, 112 in all (96 seen): the lever that raised val_unseen SR from default-v1 to default-v2. Here it did not:
-# with the default recipe the full agent scores less on val_unseen and the blind one more (README "Episodes").
+# houses, 112 in all (96 seen): the lever that raised val_unseen SR from default-v1 to default-v2. Here it did not
+# raise the full agent's SR over the blind one's (README "Episodes").
 register(SceneSet("default-v6", "default-v6", 112, (96, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house",
                   split_pool=40, generator=4, id_width=2))
 # The earlier versions, kept buildable (generator 1, byte-identical) to reproduce their published results.
