@@ -1,0 +1,53 @@
+"""tools/final_runs.py: the fair comparison's plan holds what the issue asks, and a committed result is never overwritten."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from collections import Counter
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def fr():
+    spec = importlib.util.spec_from_file_location("final_runs", ROOT / "tools" / "final_runs.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_plan_seeds_and_controls(fr):
+    rows = Counter((m, s) for m, s, _ in fr.plan())
+    headline = {"finetune", "er", "ewc", "lamaml", "dual-sr", "dual-sr-no-outer", "joint"}
+    assert {m for (m, s), n in rows.items() if n == 5 and not s} == headline
+    assert rows[("er", ("budget.lr=0.025",))] == rows[("dual-sr-no-outer", ("budget.lr=0.025",))] == 5
+    assert {s for (m, s) in rows if m == "dual-sr"} == {(), ("beta=0.25",), ("beta=0.75",), ("beta=1.0",)}
+    from vlncl.continual import available
+
+    assert {m for m, _ in rows} == set(available()), "every registered method is in the comparison"
+    assert min(rows.values()) == 3
+    # seeds 0-2 of every row come before any seed 3
+    seeds = [seed for _, _, seed in fr.plan()]
+    assert seeds.index(3) == 3 * len(rows)
+    names = [fr.run_folder_name(m, s, seed) for m, s, seed in fr.plan()]
+    assert len(set(names)) == len(names)
+    assert "er-budget.lr0.025-seed4" in names and "dual-sr-beta0.25-seed0" in names and "ewc-lam10-seed2" in names
+
+
+def test_collect_copies_once_and_refuses_a_different_result(fr, tmp_path):
+    run = tmp_path / "runs" / "er-seed0"
+    run.mkdir(parents=True)
+    (run / "results.json").write_text(json.dumps({"st": 1.0}))
+    dest = tmp_path / "results"
+    assert fr.collect(run, dest) == "new"
+    assert (dest / "er-seed0" / "results.json").read_text() == json.dumps({"st": 1.0})
+    assert fr.collect(run, dest) == "same"
+    (run / "results.json").write_text(json.dumps({"st": 2.0}))
+    with pytest.raises(SystemExit, match="differs"):
+        fr.collect(run, dest)
+    assert (dest / "er-seed0" / "results.json").read_text() == json.dumps({"st": 1.0})
+    assert [p.name for p in (dest / "er-seed0").iterdir()] == ["results.json"]  # no temporary file left

@@ -1,0 +1,172 @@
+"""The fair comparison's runs (README "Continual learning"): every run of the plan below, made with the real
+command, resumable across sessions, and its summary committed under ``results/``.
+
+    python tools/final_runs.py [--workdir vlncl-work] [--stream houses] [--parallel 2] [--stop-after MIN]
+        [--only NAME,...] [--dry-run] [--collect-only]
+
+Each run is one ``vlncl run-continual --method M --seed S [--set ...] --threads 1 --out RUN`` command, where
+RUN is ``WORKDIR/runs/final-<benchmark>-<split>-<stream>/<method>[-<settings>]-seed<S>`` (the folder name a
+sweep gives it), ``--parallel`` of them at a time. Every run starts from the same base agent,
+``WORKDIR/runs/base-default-seed0/model.pt``, trained with ``vlncl train-base --procs 1 --threads 1`` (one torch
+thread: the setting that rebuilds the same checkpoint on another machine). A finished run is skipped and a
+killed one resumes, so the script can be stopped (``--stop-after``: start no run after MIN minutes) and started
+again in a later session. After each run its ``results.json`` is copied (write, then rename) to
+``results/continual/<benchmark>-<split>-<stream>/<run>/results.json``; a committed file that differs from the
+run's is an error, not overwritten (it came from another base agent or other inputs). At the end
+``vlncl report`` writes that folder's ``report/``.
+
+The plan (issue 19): five seeds of the headline methods and the step-size-matched controls, three of the rest,
+in the order seeds 0-2 of everything (headline first), then seeds 3-4 of the headline, so that a session
+stopped part-way has whole seeds of many methods rather than many seeds of a few.
+"""
+
+from __future__ import annotations
+
+import argparse
+import filecmp
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# (method, --set pairs): the headline rows, five seeds each.
+HEADLINE = [
+    ("finetune", ()), ("er", ()), ("ewc", ()), ("lamaml", ()), ("dual-sr", ()), ("dual-sr-no-outer", ()),
+    # lr x beta: the step size of Dual-SR's outer step at beta = 0.5, given to the methods without one
+    ("er", ("budget.lr=0.025",)), ("dual-sr-no-outer", ("budget.lr=0.025",)),
+    ("joint", ()),  # the offline upper bound of each seed: intransigence is measured against it
+]
+# Three seeds each: the other baselines, the ablations, the beta sweep and the EWC lambda sweep.
+REST = [
+    ("agem", ()), ("esr", ()), ("perpr", ()), ("cumulative", ()),
+    ("dual-sr-fixed-alpha", ()), ("dual-sr-unbalanced", ()),
+    ("dual-sr", ("beta=0.25",)), ("dual-sr", ("beta=0.75",)), ("dual-sr", ("beta=1.0",)),
+    ("ewc", ("lam=0.1",)), ("ewc", ("lam=10",)), ("ewc", ("lam=100",)),
+]
+# The conditions stream as its default-v3 table was measured: every condition but the default, each over all the
+# split's houses, scored on 40 held-out paths per domain. Its stores are rendered first (one at a time, 2 render
+# workers), so that the parallel runs only read them.
+STREAM_ARGS = {"houses": [], "conditions": ["--stream", "conditions", "--eval-paths", "40"]}
+
+
+def plan() -> list[tuple[str, tuple, int]]:
+    """Every (method, sets, seed), in the order they are made."""
+    out = [(m, s, seed) for seed in range(3) for m, s in HEADLINE + REST]
+    out += [(m, s, seed) for seed in (3, 4) for m, s in HEADLINE]
+    return out
+
+
+def run_folder_name(method: str, sets: tuple, seed: int) -> str:
+    """The name ``run-continual`` gives this run inside a sweep folder."""
+    from vlncl.cli import _parse_sets
+    from vlncl.continual.sweep import run_name
+
+    kv = _parse_sets(list(sets))
+    budget = {k[len("budget."):]: v for k, v in kv.items() if k.startswith("budget.")}
+    return run_name(method, seed, {k: v for k, v in kv.items() if not k.startswith("budget.")}, budget)
+
+
+def command(method: str, sets: tuple, seed: int, out: Path, work: Path, base: Path, stream: str) -> list[str]:
+    cmd = [sys.executable, "-m", "vlncl.cli", "run-continual", "--domains", "val_unseen", "--method", method,
+           "--seed", str(seed), "--base", str(base), "--workdir", str(work), "--threads", "1", "--out", str(out), "-q"]
+    for s in sets:
+        cmd += ["--set", s]
+    return cmd + STREAM_ARGS[stream]
+
+
+def collect(run: Path, dest: Path) -> str:
+    """Copy a finished run's results.json into the committed folder; 'new', 'same', or an error."""
+    src, dst = run / "results.json", dest / run.name / "results.json"
+    if dst.is_file():
+        if filecmp.cmp(src, dst, shallow=False):
+            return "same"
+        raise SystemExit(f"{dst}: differs from {src} (another base agent or other inputs?); not overwritten")
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    tmp = dst.with_name(f".{dst.name}.tmp{os.getpid()}")
+    tmp.write_bytes(src.read_bytes())
+    tmp.replace(dst)
+    return "new"
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--workdir", default="vlncl-work")
+    ap.add_argument("--stream", default="houses", choices=sorted(STREAM_ARGS))
+    ap.add_argument("--parallel", type=int, default=2, help="runs at a time, one torch thread each")
+    ap.add_argument("--stop-after", type=float, default=0, help="start no run after this many minutes (0: no limit)")
+    ap.add_argument("--only", default="", help="comma-separated run names (e.g. er-seed0): only these")
+    ap.add_argument("--dry-run", action="store_true", help="print the commands of the runs still to make")
+    ap.add_argument("--collect-only", action="store_true", help="copy finished runs and write the report; start none")
+    a = ap.parse_args()
+
+    from vlncl.config import get_preset
+
+    work = Path(a.workdir).resolve()
+    from vlncl.scenes.sets import get_set
+
+    version = get_set(get_preset("default").scene_set).version  # the default benchmark's (it names the results)
+    tag = f"{version}-val_unseen-{a.stream}"
+    sweep, dest = work / "runs" / f"final-{tag}", ROOT / "results" / "continual" / tag
+    base = work / "runs" / "base-default-seed0" / "model.pt"
+    if not base.is_file() and not a.dry_run:
+        raise SystemExit(f"{base}: missing; train it first: vlncl train-base --preset default --workdir {work} "
+                         "--seed 0 --procs 1 --threads 1")
+    only = {n.strip() for n in a.only.split(",") if n.strip()}
+    todo = [(m, s, seed, sweep / run_folder_name(m, s, seed)) for m, s, seed in plan()]
+    if only:
+        unknown = only - {r[3].name for r in todo}
+        if unknown:
+            raise SystemExit(f"--only: not in the plan: {', '.join(sorted(unknown))}")
+        todo = [r for r in todo if r[3].name in only]
+    for _, _, _, run in todo:  # what earlier sessions finished
+        if (run / "results.json").is_file():
+            collect(run, dest)
+    todo = [r for r in todo if not (r[3] / "results.json").is_file()]
+    print(f"{tag}: {len(plan())} runs in the plan, {len(todo)} still to make", flush=True)
+    if a.dry_run:
+        for m, s, seed, run in todo:
+            print(" ".join(command(m, s, seed, run, work, base, a.stream)[2:]))
+        return 0
+    if a.stream == "conditions" and todo and not a.collect_only:
+        from vlncl.sim.conditions import condition_names
+
+        for c in condition_names():
+            if c != "default":  # a store that exists returns at once
+                subprocess.run([sys.executable, "-m", "vlncl.cli", "render-features", "--preset", "default", "--workdir",
+                                str(work), "--condition", c, "--workers", "2", "-q"], check=True)
+    t0, running, failed = time.perf_counter(), [], []
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    while (todo and not a.collect_only) or running:
+        late = a.stop_after and time.perf_counter() - t0 > a.stop_after * 60
+        while todo and not late and not a.collect_only and len(running) < a.parallel:
+            m, s, seed, run = todo.pop(0)
+            run.parent.mkdir(parents=True, exist_ok=True)
+            log = open(run.parent / f".{run.name}.log", "ab")
+            running.append((subprocess.Popen(command(m, s, seed, run, work, base, a.stream), stdout=log,
+                                             stderr=subprocess.STDOUT, env=env), run, time.perf_counter(), log))
+        if late:
+            todo = []
+        for item in list(running):
+            proc, run, t, log = item
+            if proc.poll() is None:
+                continue
+            running.remove(item)
+            log.close()
+            if proc.returncode:
+                failed.append(run.name)
+                print(f"FAILED {run.name} (exit {proc.returncode}; log {run.parent / f'.{run.name}.log'})", flush=True)
+            else:
+                print(f"{run.name}: {time.perf_counter() - t:.0f} s, {collect(run, dest)}", flush=True)
+        time.sleep(1)
+    if any(dest.glob("*/results.json")):
+        subprocess.run([sys.executable, "-m", "vlncl.cli", "report", str(dest), "--out", str(dest / "report"), "-q"],
+                       check=True)
+    print(f"done in {time.perf_counter() - t0:.0f} s; failed: {', '.join(failed) or 'none'}")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
