@@ -96,7 +96,7 @@ def test_mesh_with_one_viewpoint(tmp_path, capsys):
 
 def test_unknown_set(tmp_path, capsys):
     rc, _, err = run(["build-scenes", "--set", "huge", "--out", str(tmp_path / "o")], capsys)
-    assert rc == 2 and "unknown scene set 'huge'" in err and "known sets: default, default-v1, default-v2, default-v3, default-v4, default-v5, default-v6, tiny, tiny-v1, tiny-v3, tiny-v4" in err
+    assert rc == 2 and "unknown scene set 'huge'" in err and "known sets: default, default-v1, default-v2, default-v3, default-v4, default-v5, default-v6, default-v7, tiny, tiny-v1, tiny-v3, tiny-v4" in err
     assert not (tmp_path / "o").exists()
 
 

@@ -685,7 +685,7 @@ def build_parser() -> argparse.ArgumentParser:
     b = sub.add_parser("build-scenes", help="build a procedural scene set, or a scene from your own mesh",
                        description="Build a versioned procedural scene set (--set) or turn a mesh into a scene (--from-mesh).")
     b.add_argument("--set", help="scene set name: tiny (tiny-v2), default (default-v5), tiny-v3, tiny-v4, default-v6 (default-v5 with "
-                   "48 more training houses), or an earlier version "
+                   "48 more training houses), default-v7 (houses of 8-14 rooms), or an earlier version "
                    "kept buildable: default-v4, default-v3, tiny-v1, default-v2, default-v1 (default: default)")
     b.add_argument("--out", help="output folder (default: WORKDIR/scenes/<version>-seed<N>)")
     b.add_argument("--seed", type=count(0), help="set seed (default: the set's own, 0)")

@@ -127,6 +127,11 @@ register(get_set("default-v5"), key="default")
 # raise the full agent's SR over the blind one's (README "Episodes").
 register(SceneSet("default-v6", "default-v6", 112, (96, 8, 8), rooms=(4, 10), area_scale=1.0, prefix="house",
                   split_pool=40, generator=4, id_width=2))
+# default-v7: 64 houses of 8-14 rooms (48 / 8 / 8), generator 4: houses nearer a Matterport scan's size (about 37
+# viewpoints a house against default-v5's 23), where a walk of 4-7 edges ends near the goal less often by chance.
+# A candidate benchmark: measured in README "Episodes".
+register(SceneSet("default-v7", "default-v7", 64, (48, 8, 8), rooms=(8, 14), area_scale=1.0, prefix="house",
+                  generator=4))
 # The earlier versions, kept buildable (generator 1, byte-identical) to reproduce their published results.
 # tiny-v1: the first test set. default-v2 = v1's 40 houses (same houses, val/test split and episodes) plus 24
 # more training houses: trained on v1's 24, the base agent reached 29.9 SR on val_unseen; on v2's 48, 35.9
