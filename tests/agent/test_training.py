@@ -14,7 +14,7 @@ import torch
 from vlncl.agent.env import NavEnv
 from vlncl.agent.model import ModelConfig
 from vlncl.agent.rollout import Batcher
-from vlncl.agent.trainer import TrainConfig, evaluate, load_checkpoint, train
+from vlncl.agent.trainer import TrainConfig, evaluate, load_checkpoint, lr_at, train
 from vlncl.data.r2r import Graphs, load_episodes
 from vlncl.data.tokenizer import Tokenizer
 from vlncl.errors import VlnclError
@@ -51,19 +51,45 @@ def test_overfits_twenty_instructions(setup, tmp_path):
     assert len(traj) == 21 and all(t["trajectory"][0][0] == e["path"][0] for t, e in zip(traj[::3], few))
 
 
-def test_resume_gives_the_same_weights(setup, tmp_path):
+@pytest.mark.parametrize("schedule", ["constant", "cosine"])
+def test_resume_gives_the_same_weights(setup, tmp_path, schedule):
     env, tok, eps, mcfg = setup
-    full = train(mcfg, _cfg(), env, tok, eps, tmp_path / "full.pt", progress=False)["model"]
+    cfg = _cfg(lr_schedule=schedule)
+    full = train(mcfg, cfg, env, tok, eps, tmp_path / "full.pt", progress=False)["model"]
     part = tmp_path / "part.pt"
-    train(mcfg, _cfg(), env, tok, eps, part, progress=False, stop_after=3)
+    train(mcfg, cfg, env, tok, eps, part, progress=False, stop_after=3)
     assert load_checkpoint(part)["step"] == 3
     with open(tmp_path / "part.jsonl", "a") as f:  # as if killed after iteration 4 was logged, before its checkpoint
         f.write(json.dumps({"iter": 4, "loss": 1.0}) + "\n")
-    resumed = train(mcfg, _cfg(), env, tok, eps, part, progress=False)["model"]
+    resumed = train(mcfg, cfg, env, tok, eps, part, progress=False)["model"]
     for (k, a), (_, b) in zip(full.state_dict().items(), resumed.state_dict().items()):
         assert torch.equal(a, b), k
     log = [json.loads(line) for line in (tmp_path / "part.jsonl").read_text().splitlines()]
     assert [r["iter"] for r in log] == list(range(1, 7))
+
+
+def test_cosine_schedule(setup, tmp_path):
+    """lr * (1 + cos(pi i / n)) / 2 at step i: lr at the first step, half at the middle, near 0 at the last;
+    the optimiser really takes it (the checkpoint's last rate), and it trains other weights than a constant rate."""
+    cfg = _cfg(lr_schedule="cosine", iterations=6)
+    rates = [lr_at(cfg, i) for i in range(6)]
+    assert rates[0] == cfg.lr and rates[3] == pytest.approx(cfg.lr / 2) and 0 < rates[5] < 0.07 * cfg.lr
+    assert all(a > b for a, b in zip(rates, rates[1:]))
+    assert {lr_at(_cfg(), i) for i in range(6)} == {cfg.lr}
+    env, tok, eps, mcfg = setup
+    cos = train(mcfg, cfg, env, tok, eps, tmp_path / "cos.pt", progress=False)["model"]
+    assert load_checkpoint(tmp_path / "cos.pt")["optim"]["param_groups"][0]["lr"] == pytest.approx(rates[5])
+    assert load_checkpoint(tmp_path / "cos.pt")["train_config"]["lr_schedule"] == "cosine"
+    const = train(mcfg, _cfg(), env, tok, eps, tmp_path / "const.pt", progress=False)["model"]
+    assert not all(torch.equal(a, b) for a, b in zip(cos.state_dict().values(), const.state_dict().values()))
+
+
+def test_unknown_schedule_is_refused():
+    from vlncl.agent.pipeline import split_overrides
+
+    with pytest.raises(VlnclError, match=r"--set train.lr_schedule='linear': expected one of constant, cosine"):
+        split_overrides({"train.lr_schedule": "linear"})
+    assert split_overrides({"lr_schedule": "cosine"})[1] == {"lr_schedule": "cosine"}
 
 
 def test_same_seed_same_weights(setup, tmp_path):

@@ -235,7 +235,7 @@ def split_overrides(sets: dict) -> tuple[dict, dict, dict]:
 
     from .model import ModelConfig
     from .rollout import LossWeights
-    from .trainer import TrainConfig
+    from .trainer import LR_SCHEDULES, TrainConfig
 
     from ..values import check_setting
 
@@ -256,6 +256,8 @@ def split_overrides(sets: dict) -> tuple[dict, dict, dict]:
             raise VlnclError(f"--set {key}={value!r}: expected a number above 0")
         if name == "frame" and value not in ("world", "start"):
             raise VlnclError(f"--set {key}={value!r}: expected 'world' or 'start'")
+        if name == "lr_schedule" and value not in LR_SCHEDULES:
+            raise VlnclError(f"--set {key}={value!r}: expected one of {', '.join(LR_SCHEDULES)}")
         out[groups[0]][name] = value
     return out["model"], out["train"], out["weights"]
 

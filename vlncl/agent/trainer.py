@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import io
 import json
+import math
 import os
 import time
 from dataclasses import asdict, dataclass, field
@@ -38,6 +39,8 @@ class TrainConfig:
     iterations: int = 1500  # optimiser steps
     batch_size: int = 16  # instructions per step (across all ranks)
     lr: float = 5e-4  # AdamW learning rate
+    # "constant", or "cosine": lr * (1 + cos(pi * i / iterations)) / 2 at step i, from lr down to 0 at the last step
+    lr_schedule: str = "constant"
     weight_decay: float = 0.01
     grad_clip: float = 2.0  # gradient-norm clip
     eval_every: int = 250  # iterations between evaluations on val_seen / val_unseen
@@ -48,6 +51,17 @@ class TrainConfig:
     blind: bool = False  # blank the instruction (the instruction-blind baseline)
     word_dropout: float = 0.0  # share of an instruction's words replaced by <unk> in each training rollout
     weights: LossWeights = field(default_factory=LossWeights)
+
+
+LR_SCHEDULES = ("constant", "cosine")
+
+
+def lr_at(cfg: TrainConfig, step: int) -> float:
+    """The learning rate of optimiser step ``step`` (0-based): a function of the step alone, so a resumed run
+    takes the same rates as one that never stopped."""
+    if cfg.lr_schedule == "cosine":
+        return cfg.lr * 0.5 * (1.0 + math.cos(math.pi * step / max(cfg.iterations, 1)))
+    return cfg.lr
 
 
 def set_seed(seed: int) -> None:
@@ -447,6 +461,9 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
         optim.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(nav.parameters(), cfg.grad_clip)
+        if cfg.lr_schedule != "constant":
+            for group in optim.param_groups:
+                group["lr"] = lr_at(cfg, it)
         optim.step()
         it += 1
         done_now += 1
