@@ -129,7 +129,8 @@ register(SceneSet("default-v6", "default-v6", 112, (96, 8, 8), rooms=(4, 10), ar
                   split_pool=40, generator=4, id_width=2))
 # default-v7: 64 houses of 8-14 rooms (48 / 8 / 8), generator 4: houses nearer a Matterport scan's size (about 37
 # viewpoints a house against default-v5's 23), where a walk of 4-7 edges ends near the goal less often by chance.
-# A candidate benchmark: measured in README "Episodes".
+# Measured in README "Episodes" (seed 0, one thread): the full agent's SR is 1.28x the blind one's there,
+# against 1.42x on default-v5, as both score lower, the full agent most.
 register(SceneSet("default-v7", "default-v7", 64, (48, 8, 8), rooms=(8, 14), area_scale=1.0, prefix="house",
                   generator=4))
 # The earlier versions, kept buildable (generator 1, byte-identical) to reproduce their published results.
