@@ -56,7 +56,7 @@ def test_the_readme_table_is_the_report_of_the_committed_runs(header, folder, co
 # The base agent's tables of the current benchmark: what vlncl.report.base_agent_table prints from the committed
 # evaluations (bench/base_agent_eval.py), verbatim.
 BASE_AGENT = ["results/base-agent/default-v5-e5.json", "results/base-agent/default-v6-e5.json",
-              "results/base-agent/default-v7-e5.json"]
+              "results/base-agent/default-v7-e5.json", "results/base-agent/default-v5-e5-cosine.json"]
 
 
 @pytest.mark.parametrize("path", BASE_AGENT)
