@@ -84,10 +84,9 @@ def collect(run: Path, dest: Path) -> str:
         if filecmp.cmp(src, dst, shallow=False):
             return "same"
         raise SystemExit(f"{dst}: differs from {src} (another base agent or other inputs?); not overwritten")
-    dst.parent.mkdir(parents=True, exist_ok=True)
-    tmp = dst.with_name(f".{dst.name}.tmp{os.getpid()}")
-    tmp.write_bytes(src.read_bytes())
-    tmp.replace(dst)
+    from vlncl.io import atomic_write_bytes
+
+    atomic_write_bytes(dst, src.read_bytes())  # makes the folder; a kill leaves no half-written file
     return "new"
 
 
@@ -103,10 +102,9 @@ def main() -> int:
     a = ap.parse_args()
 
     from vlncl.config import get_preset
-
-    work = Path(a.workdir).resolve()
     from vlncl.scenes.sets import get_set
 
+    work = Path(a.workdir).resolve()
     version = get_set(get_preset("default").scene_set).version  # the default benchmark's (it names the results)
     tag = f"{version}-val_unseen-{a.stream}"
     sweep, dest = work / "runs" / f"final-{tag}", ROOT / "results" / "continual" / tag

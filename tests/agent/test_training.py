@@ -78,8 +78,9 @@ def test_cosine_schedule(setup, tmp_path):
     assert {lr_at(_cfg(), i) for i in range(6)} == {cfg.lr}
     env, tok, eps, mcfg = setup
     cos = train(mcfg, cfg, env, tok, eps, tmp_path / "cos.pt", progress=False)["model"]
-    assert load_checkpoint(tmp_path / "cos.pt")["optim"]["param_groups"][0]["lr"] == pytest.approx(rates[5])
-    assert load_checkpoint(tmp_path / "cos.pt")["train_config"]["lr_schedule"] == "cosine"
+    state = load_checkpoint(tmp_path / "cos.pt")
+    assert state["optim"]["param_groups"][0]["lr"] == pytest.approx(rates[5])
+    assert state["train_config"]["lr_schedule"] == "cosine"
     const = train(mcfg, _cfg(), env, tok, eps, tmp_path / "const.pt", progress=False)["model"]
     assert not all(torch.equal(a, b) for a, b in zip(cos.state_dict().values(), const.state_dict().values()))
 
