@@ -47,9 +47,11 @@ REST = [
     ("ewc", ("lam=0.1",)), ("ewc", ("lam=10",)), ("ewc", ("lam=100",)),
 ]
 # The conditions stream as its default-v3 table was measured: every condition but the default, each over all the
-# split's houses, scored on 40 held-out paths per domain. Its stores are rendered first (one at a time, 2 render
-# workers), so that the parallel runs only read them.
-STREAM_ARGS = {"houses": [], "conditions": ["--stream", "conditions", "--eval-paths", "40"]}
+# split's houses, scored on 40 held-out paths per domain, with --observations live: a viewpoint is rendered under
+# its condition when a run first needs it and kept in that condition's store (each run writes its own part files,
+# so parallel runs share them safely). That renders the val_unseen houses' viewpoints only: 8 stores of the whole
+# set, which render-features would make, cost about 8 times as much.
+STREAM_ARGS = {"houses": [], "conditions": ["--stream", "conditions", "--eval-paths", "40", "--observations", "live"]}
 
 
 def plan() -> list[tuple[str, tuple, int]]:
@@ -128,15 +130,11 @@ def main() -> int:
         for m, s, seed, run in todo:
             print(" ".join(command(m, s, seed, run, work, base, a.stream)[2:]))
         return 0
-    if a.stream == "conditions" and todo and not a.collect_only:
-        from vlncl.sim.conditions import condition_names
-
-        for c in condition_names():
-            if c != "default":  # a store that exists returns at once
-                subprocess.run([sys.executable, "-m", "vlncl.cli", "render-features", "--preset", "default", "--workdir",
-                                str(work), "--condition", c, "--workers", "2", "-q"], check=True)
     t0, running, failed = time.perf_counter(), [], []
-    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    # One torch thread and one llvmpipe raster thread a run. OSMesa starts a raster thread per core: a render-features
+    # worker beside a 1-thread train-base slowed it from about 2.0 to 3.9 s an iteration here. The pixels do not
+    # depend on the count (a night panorama of house00, LP_NUM_THREADS=1 against unset: the same PNG bytes).
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "LP_NUM_THREADS": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "osmesa")}
     while (todo and not a.collect_only) or running:
         late = a.stop_after and time.perf_counter() - t0 > a.stop_after * 60
         while todo and not late and not a.collect_only and len(running) < a.parallel:

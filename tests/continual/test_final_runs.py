@@ -51,3 +51,19 @@ def test_collect_copies_once_and_refuses_a_different_result(fr, tmp_path):
         fr.collect(run, dest)
     assert (dest / "er-seed0" / "results.json").read_text() == json.dumps({"st": 1.0})
     assert [p.name for p in (dest / "er-seed0").iterdir()] == ["results.json"]  # no temporary file left
+
+
+@pytest.mark.parametrize("stream", ["houses", "conditions"])
+def test_commands_parse_as_run_continual(fr, tmp_path, stream):
+    """Every command of the plan is one that ``vlncl run-continual`` accepts, with the stream's settings."""
+    from vlncl.cli import build_parser
+
+    parser = build_parser()
+    for m, s, seed in fr.plan():
+        cmd = fr.command(m, s, seed, tmp_path / "run", tmp_path, tmp_path / "model.pt", stream)
+        assert cmd[1:4] == ["-m", "vlncl.cli", "run-continual"]
+        a = parser.parse_args(cmd[3:])  # argparse exits on an option run-continual does not know
+        assert a.method == m and a.seed == seed and a.threads == 1 and a.stream == stream
+        assert list(a.set or []) == list(s)
+        if stream == "conditions":  # rendered in the loop, scored on 40 held-out paths per domain
+            assert a.observations == "live" and a.eval_paths == 40
