@@ -3,8 +3,9 @@
 Each checkpoint is evaluated with ``vlncl evaluate`` (greedy, every instruction of val_seen and val_unseen);
 the random walk once per seed. The output JSON keeps every run's metrics, the per-seed ratio of the full
 agent's val_unseen SR over the blind agent's (full and blind paired by seed), and the training recipe;
-``vlncl.report.base_agent_table`` prints the README's table from it (``tests/test_readme_tables.py`` checks
-that the README shows what it prints).
+``vlncl.report.base_agent_table`` prints the README's table from it, and ``vlncl.report.walk_table`` how each
+agent walked on val_unseen by path length (``tests/test_readme_tables.py`` checks that the README shows what
+they print).
 
     python bench/base_agent_eval.py --full runs/base-seed0/model.pt --blind runs/blind-seed0/model.pt \
         [--full ... --blind ...] --data DATA --scenes SCENES --workdir W --out results/base-agent/NAME.json
@@ -48,16 +49,37 @@ def _episodes(data: str, split: str) -> dict:
 
 
 def by_edges(trajectories: list[dict], split: str, a) -> dict:
-    """SR (and the instruction count) by the reference path's number of edges."""
-    from vlncl.metrics import success
+    """By the reference path's number of edges: the instruction count, SR, and how the agent walked.
 
-    eps, out = _episodes(a.data, split), {}
+    ``moves``: the mean number of edges walked. ``first_move_closer``: the share of episodes whose first move
+    lowers the geodesic distance to the goal. The failures, as shares of all the bucket's episodes:
+    ``passed_goal`` (came within the success radius and left it: OSR - SR), ``stopped_short`` (never came
+    within it, in fewer moves than the reference path has edges) and ``elsewhere`` (never came within it, in
+    as many moves or more).
+    """
+    from vlncl.metrics import oracle_success, success
+
+    eps, acc = _episodes(a.data, split), {}
     for t in trajectories:
         e = eps[t["instr_id"].rsplit("_", 1)[0]]
-        walk = [v[0] if isinstance(v, list) else v for v in t["trajectory"]]
-        n, hits = out.get(str(len(e["path"]) - 1), (0, 0))
-        out[str(len(e["path"]) - 1)] = (n + 1, hits + success(_geodesic(a.scenes, e["scan"]), walk, e["path"][-1]))
-    return {k: {"instructions": n, "sr": round(100 * h / n, 3)} for k, (n, h) in sorted(out.items(), key=lambda x: int(x[0]))}
+        dist = _geodesic(a.scenes, e["scan"])
+        path = [v[0] if isinstance(v, list) else v for v in t["trajectory"]]
+        walk = [v for i, v in enumerate(path) if i == 0 or v != path[i - 1]]  # the viewpoints, without stays
+        goal, edges = e["path"][-1], len(e["path"]) - 1
+        c = acc.setdefault(str(edges), dict.fromkeys(("n", "hits", "moves", "first", "passed", "short", "elsewhere"), 0))
+        hit = success(dist, walk, goal)
+        near = oracle_success(dist, walk, goal)
+        c["n"] += 1
+        c["hits"] += hit
+        c["moves"] += len(walk) - 1
+        c["first"] += len(walk) > 1 and dist(walk[1], goal) < dist(walk[0], goal)
+        if not hit:
+            c["passed" if near else "short" if len(walk) - 1 < edges else "elsewhere"] += 1
+    pct = lambda k, c: round(100 * c[k] / c["n"], 3)  # noqa: E731
+    return {k: {"instructions": c["n"], "sr": pct("hits", c), "moves": round(c["moves"] / c["n"], 3),
+                "first_move_closer": pct("first", c), "passed_goal": pct("passed", c),
+                "stopped_short": pct("short", c), "elsewhere": pct("elsewhere", c)}
+            for k, c in sorted(acc.items(), key=lambda x: int(x[0]))}
 
 
 def main() -> int:
@@ -110,9 +132,10 @@ def main() -> int:
                   "{val_seen,val_unseen}, every instruction)",
            "train": recipe, "agents": agents, "full_over_blind_val_unseen": {s: round(r, 4) for s, r in ratios.items()}}
     atomic_write_json(Path(a.out), doc)
-    from vlncl.report import base_agent_table
+    from vlncl.report import base_agent_table, walk_table
 
     print(base_agent_table(doc))
+    print(walk_table(doc))
     return 0
 
 

@@ -69,3 +69,23 @@ def test_the_readme_base_agent_table_is_the_committed_evaluation(path):
     table = base_agent_table(doc)
     assert table.count("\n|") == 7 and "full over blind" in table  # the header, its rule and six rows, then the ratio
     assert table in (ROOT / "README.md").read_text(), f"the README does not show {path} as base_agent_table prints it"
+
+
+# How the agents walk, by path length (vlncl.report.walk_table), from the committed evaluations that keep it.
+WALKS = ["results/base-agent/default-v5-e5-cosine.json"]
+
+
+@pytest.mark.parametrize("path", WALKS)
+def test_the_readme_walk_table_is_the_committed_evaluation(path):
+    import json
+
+    from vlncl.report import walk_table
+
+    doc = json.loads((ROOT / path).read_text())
+    for agent in doc["agents"].values():
+        for run in agent.values():
+            buckets = run["val_unseen"]["sr_by_edges"].values()
+            assert sum(b["instructions"] for b in buckets) == run["val_unseen"]["instructions"]
+            for b in buckets:  # every episode succeeds or fails in one way
+                assert b["sr"] + b["passed_goal"] + b["stopped_short"] + b["elsewhere"] == pytest.approx(100, abs=0.01)
+    assert walk_table(doc) in (ROOT / "README.md").read_text(), f"the README does not show {path} as walk_table prints it"

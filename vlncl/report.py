@@ -382,6 +382,27 @@ def base_agent_table(doc: dict) -> str:
     return "\n".join(lines)
 
 
+WALK_COLUMNS = (("sr", "SR"), ("moves", "edges walked"), ("first_move_closer", "first move closer"),
+                ("passed_goal", "passed the goal"), ("stopped_short", "stopped short"), ("elsewhere", "ended elsewhere"))
+
+
+def walk_table(doc: dict, split: str = "val_unseen") -> str:
+    """How each agent of a ``bench/base_agent_eval.py`` file walked, by the reference path's edges (its
+    ``sr_by_edges``): SR, edges walked, the share whose first move brought it closer to the goal, and the
+    failures as shares of the bucket (passed the goal, stopped short of it, ended elsewhere); means over seeds."""
+    seeds = sorted(doc["agents"]["full"], key=int)
+    lines = ["| agent | edges | instructions | " + " | ".join(label for _, label in WALK_COLUMNS) + " |",
+             "| --- | --- | --- | " + " | ".join("---" for _ in WALK_COLUMNS) + " |"]
+    for key, label in BASE_AGENTS:
+        runs = [doc["agents"][key][s][split]["sr_by_edges"] for s in seeds]
+        if any("moves" not in b for r in runs for b in r.values()):
+            raise VlnclError(f"{key}: sr_by_edges has no walk statistics (made before bench/base_agent_eval.py kept them)")
+        for edges in sorted(runs[0], key=int):
+            cells = [f"{np.mean([r[edges][k] for r in runs]):.{2 if k == 'moves' else 1}f}" for k, _ in WALK_COLUMNS]
+            lines.append(f"| {label} | {edges} | {runs[0][edges]['instructions']} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def summary_rows(results: list[dict]) -> list[dict]:
     """One row per (method, split): mean, std and n over seeds of every scalar the tables show.
 
