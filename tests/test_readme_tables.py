@@ -12,6 +12,7 @@ from vlncl.report import load_results, summary_rows
 
 ROOT = Path(__file__).resolve().parents[1]
 
+FINAL_HEADER = "| method | seeds | ST | UT | LA | forgetting | ACC | test_unseen SR after (28.2 before) |"
 # (the README table's header line, the committed sweep folder, the columns and how each is printed)
 TABLES = [
     ("| method | ST | UT | LA | forgetting | ACC | test_unseen SR after (39.8 before) | wall per run (train + eval) |",
@@ -21,6 +22,10 @@ TABLES = [
     ("| method | ST | UT | LA | forgetting | ACC | test_unseen SR after |",
      "results/continual/default-v3-val_unseen-houses",
      [("st", "{:+.2f}"), ("ut", "{:+.2f}"), ("la", "{:.2f}"), ("forgetting", "{:.2f}"), ("acc", "{:.2f}"),
+      ("test_unseen_after_sr", "{:.1f}")]),
+    # the final runs (tools/final_runs.py), as far as they are made
+    (FINAL_HEADER, "results/continual/default-v5-val_unseen-houses",
+     [("seeds", ""), ("st", "{:+.2f}"), ("ut", "{:+.2f}"), ("la", "{:.2f}"), ("forgetting", "{:.2f}"), ("acc", "{:.2f}"),
       ("test_unseen_after_sr", "{:.1f}")]),
 ]
 
@@ -43,9 +48,15 @@ def test_the_readme_table_is_the_report_of_the_committed_runs(header, folder, co
         stats[(r["method"].split(" [")[0], r["metric"])] = r
     rows = _table(header)
     assert rows, header
+    if header == FINAL_HEADER:  # the final runs' table shows every method made so far, each once
+        made = {m for m, _ in stats}
+        assert sorted(c[0] for c in rows) == sorted(made), (folder, made)
     for cells in rows:
         method = cells[0]
         for (metric, form), cell in zip(columns, cells[1:]):
+            if metric == "seeds":  # how many seeds the row's means are over
+                assert cell == str(stats[(method, "st")]["n"]), (folder, method, cell)
+                continue
             s = stats[(method, metric)]
             want = form.format(s["mean"])
             if s["n"] > 1:  # mean ± sample std, the std printed like the mean but unsigned

@@ -92,6 +92,28 @@ def collect(run: Path, dest: Path) -> str:
     return "new"
 
 
+# The README's table of the final runs (tests/test_readme_tables.py checks it against the committed results)
+TABLE_COLUMNS = [("st", "{:+.2f}"), ("ut", "{:+.2f}"), ("la", "{:.2f}"), ("forgetting", "{:.2f}"), ("acc", "{:.2f}"),
+                 ("test_unseen_after_sr", "{:.1f}")]
+
+
+def readme_table(dest: Path) -> str:
+    """Every method of the committed runs: seeds, then mean +- sample std of each column, in the plan's order."""
+    from vlncl.report import load_results, summary_rows
+
+    stats = {(r["method"], r["metric"]): r for r in summary_rows(load_results([dest]))}
+    before = {f"{s['mean']:.1f}" for (_, metric), s in stats.items() if metric == "test_unseen_before_sr"}
+    head = f"test_unseen SR after ({before.pop()} before)" if len(before) == 1 else "test_unseen SR after"
+    lines = [f"| method | seeds | ST | UT | LA | forgetting | ACC | {head} |", "|" + " --- |" * 8]
+    for method in dict.fromkeys(m for m, _ in stats):
+        cells = [method, str(stats[(method, "st")]["n"])]
+        for metric, form in TABLE_COLUMNS:
+            s = stats[(method, metric)]
+            cells.append(form.format(s["mean"]) + (" ± " + form.replace("+", "").format(s["std"]) if s["n"] > 1 else ""))
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--workdir", default="vlncl-work")
@@ -160,6 +182,7 @@ def main() -> int:
     if any(dest.glob("*/results.json")):
         subprocess.run([sys.executable, "-m", "vlncl.cli", "report", str(dest), "--out", str(dest / "report"), "-q"],
                        check=True)
+        print(readme_table(dest))
     print(f"done in {time.perf_counter() - t0:.0f} s; failed: {', '.join(failed) or 'none'}")
     return 1 if failed else 0
 
