@@ -12,7 +12,7 @@ from vlncl.report import load_results, summary_rows
 
 ROOT = Path(__file__).resolve().parents[1]
 
-FINAL_HEADER = "| method | seeds | ST | UT | LA | forgetting | ACC | test_unseen SR after (28.2 before) |"
+FINAL_HEADER = "| method | seeds | ST | UT | LA | intransigence | forgetting | ACC | test_unseen SR after (28.2 before) |"
 # (the README table's header line, the committed sweep folder, the columns and how each is printed)
 TABLES = [
     ("| method | ST | UT | LA | forgetting | ACC | test_unseen SR after (39.8 before) | wall per run (train + eval) |",
@@ -25,8 +25,8 @@ TABLES = [
       ("test_unseen_after_sr", "{:.1f}")]),
     # the final runs (tools/final_runs.py), as far as they are made
     (FINAL_HEADER, "results/continual/default-v5-val_unseen-houses",
-     [("seeds", ""), ("st", "{:+.2f}"), ("ut", "{:+.2f}"), ("la", "{:.2f}"), ("forgetting", "{:.2f}"), ("acc", "{:.2f}"),
-      ("test_unseen_after_sr", "{:.1f}")]),
+     [("seeds", ""), ("st", "{:+.2f}"), ("ut", "{:+.2f}"), ("la", "{:.2f}"), ("intransigence", "{:+.2f}"),
+      ("forgetting", "{:.2f}"), ("acc", "{:.2f}"), ("test_unseen_after_sr", "{:.1f}")]),
 ]
 
 
@@ -55,9 +55,12 @@ def test_the_readme_table_is_the_report_of_the_committed_runs(header, folder, co
         method = cells[0]
         for (metric, form), cell in zip(columns, cells[1:]):
             if metric == "seeds":  # how many seeds the row's means are over
-                assert cell == str(stats[(method, "st")]["n"]), (folder, method, cell)
+                assert cell == str(stats[(method, "acc")]["n"]), (folder, method, cell)
                 continue
             s = stats[(method, metric)]
+            if not s["n"]:  # a figure the method does not have (the offline joint run: no ST, UT, LA, forgetting)
+                assert cell == "–", (folder, method, metric, cell)
+                continue
             want = form.format(s["mean"])
             if s["n"] > 1:  # mean ± sample std, the std printed like the mean but unsigned
                 want += " ± " + form.replace("+", "").format(s["std"])

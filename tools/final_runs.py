@@ -93,23 +93,29 @@ def collect(run: Path, dest: Path) -> str:
 
 
 # The README's table of the final runs (tests/test_readme_tables.py checks it against the committed results)
-TABLE_COLUMNS = [("st", "{:+.2f}"), ("ut", "{:+.2f}"), ("la", "{:.2f}"), ("forgetting", "{:.2f}"), ("acc", "{:.2f}"),
-                 ("test_unseen_after_sr", "{:.1f}")]
+TABLE_COLUMNS = [("st", "{:+.2f}"), ("ut", "{:+.2f}"), ("la", "{:.2f}"), ("intransigence", "{:+.2f}"),
+                 ("forgetting", "{:.2f}"), ("acc", "{:.2f}"), ("test_unseen_after_sr", "{:.1f}")]
+TABLE_HEAD = "| method | seeds | ST | UT | LA | intransigence | forgetting | ACC | {} |"
+
+
+def table_cell(s: dict, form: str) -> str:
+    """Mean (± sample std over several seeds) as ``form`` prints it; – where the method has no such figure (the
+    offline joint run has no ST, UT, LA or forgetting, and is the reference of intransigence)."""
+    if not s["n"]:
+        return "–"
+    return form.format(s["mean"]) + (" ± " + form.replace("+", "").format(s["std"]) if s["n"] > 1 else "")
 
 
 def readme_table(dest: Path) -> str:
-    """Every method of the committed runs: seeds, then mean +- sample std of each column, in the plan's order."""
+    """Every method of the committed runs: seeds, then each column's mean ± sample std, in the plan's order."""
     from vlncl.report import load_results, summary_rows
 
     stats = {(r["method"], r["metric"]): r for r in summary_rows(load_results([dest]))}
     before = {f"{s['mean']:.1f}" for (_, metric), s in stats.items() if metric == "test_unseen_before_sr"}
     head = f"test_unseen SR after ({before.pop()} before)" if len(before) == 1 else "test_unseen SR after"
-    lines = [f"| method | seeds | ST | UT | LA | forgetting | ACC | {head} |", "|" + " --- |" * 8]
+    lines = [TABLE_HEAD.format(head), "|" + " --- |" * (len(TABLE_COLUMNS) + 2)]
     for method in dict.fromkeys(m for m, _ in stats):
-        cells = [method, str(stats[(method, "st")]["n"])]
-        for metric, form in TABLE_COLUMNS:
-            s = stats[(method, metric)]
-            cells.append(form.format(s["mean"]) + (" ± " + form.replace("+", "").format(s["std"]) if s["n"] > 1 else ""))
+        cells = [method, str(stats[(method, "acc")]["n"])] + [table_cell(stats[(method, k)], f) for k, f in TABLE_COLUMNS]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
