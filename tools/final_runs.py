@@ -107,7 +107,7 @@ def table_cell(s: dict, form: str) -> str:
 
 
 def readme_table(dest: Path) -> str:
-    """Every method of the committed runs: seeds, then each column's mean ± sample std, in the plan's order."""
+    """Every method of the committed runs, in vlncl report's order: seeds, then each column's mean ± sample std."""
     from vlncl.report import load_results, summary_rows
 
     stats = {(r["method"], r["metric"]): r for r in summary_rows(load_results([dest]))}
