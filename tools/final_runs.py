@@ -99,11 +99,11 @@ TABLE_HEAD = "| method | seeds | ST | UT | LA | intransigence | forgetting | ACC
 
 
 def table_cell(s: dict, form: str) -> str:
-    """Mean (± sample std over several seeds) as ``form`` prints it; – where the method has no such figure (the
-    offline joint run has no ST, UT, LA or forgetting, and is the reference of intransigence)."""
-    if not s["n"]:
-        return "–"
-    return form.format(s["mean"]) + (" ± " + form.replace("+", "").format(s["std"]) if s["n"] > 1 else "")
+    """One cell: – where the method has no such figure (the offline joint run has no ST, UT, LA or forgetting,
+    and is the reference of intransigence)."""
+    from vlncl.report import fmt_stat
+
+    return fmt_stat(s["mean"], s["std"], s["n"], form)
 
 
 def readme_table(dest: Path) -> str:

@@ -148,12 +148,15 @@ def interval(values: list) -> tuple[float, float] | None:
     return m - h, m + h
 
 
-def fmt(values: list, signed: bool = False) -> str:
-    m, s, n = _stat(values)
+def fmt_stat(mean: float, std: float, n: int, form: str = "{:.2f}") -> str:
+    """Mean (± sample std where there are several values) as ``form`` prints it; – where there is none."""
     if n == 0:
         return "–"
-    f = "{:+.2f}" if signed else "{:.2f}"
-    return f.format(m) + (f" ± {s:.2f}" if n > 1 else "")
+    return form.format(mean) + (" ± " + form.replace("+", "").format(std) if n > 1 else "")
+
+
+def fmt(values: list, signed: bool = False) -> str:
+    return fmt_stat(*_stat(values), "{:+.2f}" if signed else "{:.2f}")
 
 
 def _methods(results: list[dict]) -> list[str]:
