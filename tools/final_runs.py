@@ -186,8 +186,9 @@ def main() -> int:
                 print(f"{run.name}: {time.perf_counter() - t:.0f} s, {collect(run, dest)}", flush=True)
         time.sleep(1)
     if any(dest.glob("*/results.json")):
-        subprocess.run([sys.executable, "-m", "vlncl.cli", "report", str(dest), "--out", str(dest / "report"), "-q"],
-                       check=True)
+        rel = dest.relative_to(ROOT)  # the report lists its runs by this path: the repository's, not this machine's
+        subprocess.run([sys.executable, "-m", "vlncl.cli", "report", str(rel), "--out", str(rel / "report"), "-q"],
+                       check=True, cwd=ROOT)
         print(readme_table(dest))
     print(f"done in {time.perf_counter() - t0:.0f} s; failed: {', '.join(failed) or 'none'}")
     return 1 if failed else 0
