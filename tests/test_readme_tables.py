@@ -67,6 +67,22 @@ def test_the_readme_table_is_the_report_of_the_committed_runs(header, folder, co
             assert re.sub(r"\s+", " ", cell) == want, (folder, method, metric, cell, want)
 
 
+def test_the_readme_paired_differences_are_the_reports():
+    """The final runs' paired differences in the README (headline rows against dual-sr): the lines vlncl report
+    wrote in the committed report.md, and what the report computes from the committed runs now."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("final_runs", ROOT / "tools" / "final_runs.py")
+    fr = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(fr)
+    folder = ROOT / "results/continual/default-v5-val_unseen-houses"
+    table = fr.readme_paired_table(folder)
+    assert table.count("\n| ") >= 2 and "| dual-sr | finetune |" in table  # rows beyond the header's rule
+    report = (folder / "report" / "report.md").read_text()
+    assert all(line in report.splitlines() for line in table.splitlines()), "report.md is stale: rerun the driver"
+    assert table in (ROOT / "README.md").read_text(), "the README does not show the paired differences of the runs"
+
+
 # The base agent's tables of the current benchmark: what vlncl.report.base_agent_table prints from the committed
 # evaluations (bench/base_agent_eval.py), verbatim.
 BASE_AGENT = ["results/base-agent/default-v5-e5.json", "results/base-agent/default-v6-e5.json",

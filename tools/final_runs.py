@@ -120,6 +120,23 @@ def readme_table(dest: Path) -> str:
     return "\n".join(lines)
 
 
+def readme_paired_table(dest: Path) -> str:
+    """The report's paired differences that the README shows: each headline row minus dual-sr, and dual-sr minus
+    finetune, over their common seeds, each line as ``vlncl report`` writes it in ``report.md``."""
+    from vlncl.report import _row, load_results, table_paired
+
+    results = load_results([dest])
+    names = {run_folder_name(m, s, seed) for m, s, seed in plan() if (m, s) in HEADLINE}
+    labels = {_row(r) for r in results if Path(r["_path"]).parent.name in names}
+    lines = table_paired(results).splitlines()
+    keep = []
+    for line in lines[2:]:
+        method, minus = (c.strip() for c in line.strip().strip("|").split("|")[:2])
+        if method in labels and "dual-sr" in (method, minus):
+            keep.append(line)
+    return "\n".join(lines[:2] + keep)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--workdir", default="vlncl-work")
@@ -190,6 +207,8 @@ def main() -> int:
         subprocess.run([sys.executable, "-m", "vlncl.cli", "report", str(rel), "--out", str(rel / "report"), "-q"],
                        check=True, cwd=ROOT)
         print(readme_table(dest))
+        print()
+        print(readme_paired_table(dest))
     print(f"done in {time.perf_counter() - t0:.0f} s; failed: {', '.join(failed) or 'none'}")
     return 1 if failed else 0
 
