@@ -505,6 +505,11 @@ def _labels(names: list[str]) -> tuple[dict[str, str], str]:
     return {n: n for n in names}, ""
 
 
+def _style(i: int) -> dict:
+    """The i-th method's colour and marker: ten colours, then the next marker, so that 21 rows stay apart."""
+    return {"color": f"C{i % 10}", "marker": "osD^v"[i // 10 % 5]}
+
+
 def plot_curves(results: list[dict], out: Path) -> list[Path]:
     """Figure 2: per split, SR on its seen (train/val seen) or unseen (val unseen) part as domains are learned."""
     plt = _plt()
@@ -516,12 +521,12 @@ def plot_curves(results: list[dict], out: Path) -> list[Path]:
             continue
         fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=120)
         label, tag = _labels(ms)
-        for m in ms:
+        for i, m in enumerate(ms):
             curves = [_curve(r) for r in g[(m, s)]]
             n = min(len(c[1]) for c in curves)
             x = curves[0][0][:n]
             y = np.mean([c[1][:n] for c in curves], axis=0)
-            ax.plot(x, y, marker="o", ms=3, label=label[m])
+            ax.plot(x, y, ms=3, label=label[m], **_style(i))
         base = [_base_curve(r) for m in ms for r in g[(m, s)]]
         n = min(len(b) for b in base)
         ax.plot(x[:n], np.mean([b[:n] for b in base], axis=0), ls="--", color="0.5", label="base agent, same domains")
@@ -551,15 +556,15 @@ def plot_st_la(results: list[dict], out: Path) -> list[Path]:
         ms = [m for m in _methods(results) if (m, s) in g and any(learning_accuracy(r) is not None for r in g[(m, s)])]
         if not ms:
             continue
-        fig, ax = plt.subplots(figsize=(6.4, 4.6), dpi=120)
+        fig, ax = plt.subplots(figsize=(7.2, 5.4), dpi=120)
         label, tag = _labels(ms)
-        for m in ms:
+        for i, m in enumerate(ms):
             la = _stat([learning_accuracy(r) for r in g[(m, s)]])
             st = _stat([r["metrics"]["st"] for r in g[(m, s)]])
             if la[2] == 0 or st[2] == 0:
                 continue
             ax.errorbar(la[0], st[0], xerr=la[1] if la[2] > 1 else None, yerr=st[1] if st[2] > 1 else None,
-                        fmt="o", ms=5, capsize=2, label=label[m])
+                        ls="none", ms=5, capsize=2, label=label[m], **_style(i))
             ax.annotate(label[m], (la[0], st[0]), textcoords="offset points", xytext=(4, 4), fontsize=6)
         ax.axhline(0, color="0.6", lw=0.8)
         ax.set_xlabel("LA: SR on each domain right after learning it (%)")
