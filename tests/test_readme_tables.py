@@ -62,6 +62,8 @@ def test_the_readme_table_is_the_report_of_the_committed_runs(header, folder, co
                 assert cell == "–", (folder, method, metric, cell)
                 continue
             want = form.format(s["mean"])
+            if float(want) == 0:  # no -0.00 (a mean of -1e-15)
+                want = form.format(0.0)
             if s["n"] > 1:  # mean ± sample std, the std printed like the mean but unsigned
                 want += " ± " + form.replace("+", "").format(s["std"])
             assert re.sub(r"\s+", " ", cell) == want, (folder, method, metric, cell, want)

@@ -108,9 +108,11 @@ def table_cell(s: dict, form: str) -> str:
 
 def readme_table(dest: Path) -> str:
     """Every method of the committed runs, in vlncl report's order: seeds, then each column's mean ± sample std."""
-    from vlncl.report import load_results, summary_rows
+    from vlncl.report import common_tag, load_results, summary_rows, untag
 
-    stats = {(r["method"], r["metric"]): r for r in summary_rows(load_results([dest]))}
+    results = load_results([dest])
+    tag = common_tag(results)  # the conditions stream's: said once, above the table
+    stats = {(untag(r["method"], tag), r["metric"]): r for r in summary_rows(results)}
     before = {f"{s['mean']:.1f}" for (_, metric), s in stats.items() if metric == "test_unseen_before_sr"}
     head = f"test_unseen SR after ({before.pop()} before)" if len(before) == 1 else "test_unseen SR after"
     lines = [TABLE_HEAD.format(head), "|" + " --- |" * (len(TABLE_COLUMNS) + 2)]
@@ -123,12 +125,13 @@ def readme_table(dest: Path) -> str:
 def readme_paired_table(dest: Path) -> str:
     """The report's paired differences that the README shows: each headline row minus dual-sr, and dual-sr minus
     finetune, over their common seeds, each line as ``vlncl report`` writes it in ``report.md``."""
-    from vlncl.report import _row, load_results, table_paired
+    from vlncl.report import _row, common_tag, load_results, table_paired, untag
 
     results = load_results([dest])
+    tag = common_tag(results)
     names = {run_folder_name(m, s, seed) for m, s, seed in plan() if (m, s) in HEADLINE}
-    labels = {_row(r) for r in results if Path(r["_path"]).parent.name in names}
-    lines = table_paired(results).splitlines()
+    labels = {untag(_row(r), tag) for r in results if Path(r["_path"]).parent.name in names}
+    lines = untag(table_paired(results), tag).splitlines()
     keep = []
     for line in lines[2:]:
         method, minus = (c.strip() for c in line.strip().strip("|").split("|")[:2])

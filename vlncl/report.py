@@ -72,8 +72,7 @@ def _row(r: dict) -> str:
     from .continual.base import STRATEGIES
 
     available()
-    stream = r.get("stream") or "houses"
-    tag = "" if stream == "houses" else f" [{stream}: {', '.join(r.get('conditions') or [])}]"
+    tag = _stream_tag(r)
     params = (r.get("fingerprint") or {}).get("params") or (r.get("config") or {}).get("params") or {}
     cls = STRATEGIES.get(r["method"])
     changed = {} if cls is None else {k: v for k, v in params.items() if k in cls.defaults and v != cls.defaults[k]}
@@ -82,6 +81,24 @@ def _row(r: dict) -> str:
     if not changed:
         return r["method"] + tag
     return r["method"] + " (" + ", ".join(changed) + ")" + tag
+
+
+def _stream_tag(r: dict) -> str:
+    """What a row name carries after the method for a run of another stream than houses: ' [conditions: dim, ...]'."""
+    stream = r.get("stream") or "houses"
+    return "" if stream == "houses" else f" [{stream}: {', '.join(r.get('conditions') or [])}]"
+
+
+def common_tag(results: list[dict]) -> str:
+    """The stream tag every run shares ('' where they differ or are all of the houses stream). The report states
+    it once above its tables and leaves it off their row names, which it would otherwise make three times longer."""
+    tags = {_stream_tag(r) for r in results}
+    return tags.pop() if len(tags) == 1 else ""
+
+
+def untag(text: str, tag: str) -> str:
+    """``text`` with the shared stream ``tag`` taken off every row name (nothing where ``tag`` is '')."""
+    return text.replace(tag, "") if tag else text
 
 
 def _setting(r: dict) -> dict:
@@ -152,7 +169,14 @@ def fmt_stat(mean: float, std: float, n: int, form: str = "{:.2f}") -> str:
     """Mean (± sample std where there are several values) as ``form`` prints it; – where there is none."""
     if n == 0:
         return "–"
-    return form.format(mean) + (" ± " + form.replace("+", "").format(std) if n > 1 else "")
+    return signed_zero(form, mean) + (" ± " + form.replace("+", "").format(std) if n > 1 else "")
+
+
+def signed_zero(form: str, x: float) -> str:
+    """``form.format(x)``, but a value that prints as zero prints as +0.00 (or 0.00), never -0.00: er's ST of
+    -1e-15 (a float sum of differences that cancel) is no forgetting, not a sign."""
+    text = form.format(x)
+    return form.format(0.0) if float(text) == 0 else text
 
 
 def fmt(values: list, signed: bool = False) -> str:
@@ -348,9 +372,9 @@ def table_paired(results: list[dict]) -> str:
             if c is None:  # undefined for this method (joint's sequential metrics)
                 txt.append("–")
                 continue
-            t = f"{c['mean']:+.2f}"
+            t = signed_zero("{:+.2f}", c["mean"])
             if c["ci95"] is not None:
-                t += f" [{c['ci95'][0]:+.2f}, {c['ci95'][1]:+.2f}]" + (" *" if c["significant"] else "")
+                t += f" [{signed_zero('{:+.2f}', c['ci95'][0])}, {signed_zero('{:+.2f}', c['ci95'][1])}]" + (" *" if c["significant"] else "")
             txt.append(t)
         lines.append(f"| {m} | {ref} | {split} | {len(next(iter(cells.values()))['seeds'])} | " + " | ".join(txt) + " |")
     return "\n".join(lines)
@@ -648,12 +672,14 @@ def write_report(results: list[dict], out: str | Path, failed: list[dict] | None
     curves = plot_curves(results, out) + plot_st_la(results, out)
     heat = []
     seen = set()
+    tag = common_tag(results)
     for r in sorted(results, key=lambda r: (r["split"], _row(r), r["seed"])):
         k = (_row(r), r["split"])
         if k in seen:
             continue
         seen.add(k)
-        name = "".join(c if c.isalnum() or c in "-_." else "_" for c in k[0].replace(" (", "_").rstrip(")"))
+        label = untag(k[0], tag)
+        name = "".join(c if c.isalnum() or c in "-_." else "_" for c in label.replace(" (", "_").rstrip(")"))
         heat.append(plot_heatmap(r, out / f"sr_matrix_{r['split']}_{name}.png"))
     n_seeds = sorted({len(v) for v in group(results).values()})
     md = [
@@ -690,5 +716,10 @@ def write_report(results: list[dict], out: str | Path, failed: list[dict] | None
     atomic_write_json(out / "summary.json", {"rows": rows, "paired": paired_rows(results),
                                               "runs": [r["_path"] for r in results], "failed": failed})
     path = out / "report.md"
+    md = [untag(line, tag) for line in md]
+    if tag:  # said once, not on every row
+        stream, conditions = tag.strip()[1:-1].split(": ", 1)
+        md[2:2] = [f"Every run is of the {stream} stream ({conditions}): the tables leave `{tag.strip()}` off "
+                   "the method names.", ""]
     atomic_write_text(path, "\n".join(md))
     return path

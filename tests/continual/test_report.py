@@ -153,3 +153,26 @@ def test_the_protocol_does_not_import_the_report():
     names = [n.module or "" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)]
     names += [a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names]
     assert not [n for n in names if n.split(".")[-1] == "report"], names
+
+
+def test_a_report_of_one_stream_says_its_tag_once(tmp_path, capsys):
+    """The committed conditions-stream runs: every row would carry ' [conditions: dim, night, ...]'; the report
+    says it once above the tables. Beside houses-stream runs, each row keeps its own stream."""
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2] / "results" / "continual"
+    cond = [root / "default-v5-val_unseen-conditions" / f"{m}-seed0" for m in ("finetune", "er", "dual-sr")]
+    houses = root / "default-v5-val_unseen-houses" / "finetune-seed0"
+    tag = " [conditions: dim, night, warm-sun, cold-fluorescent, refinished, robot-low, wide-fov, noisy]"
+    assert main(["report", *map(str, cond), "--out", str(tmp_path / "one"), "-q"]) == 0
+    md = (tmp_path / "one" / "report.md").read_text()
+    assert md.count("[conditions") == 1 and "Every run is of the conditions stream (dim, night, warm-sun," in md
+    assert "\n| finetune | val_unseen | -2.50 | +6.31 |" in md and "\n| dual-sr | finetune | val_unseen | 1 |" in md
+    assert "\n| er | val_unseen | +0.00 | +9.17 |" in md and "-0.00" not in md  # er's ST: -1e-15, no sign
+    assert {p.name for p in (tmp_path / "one").glob("sr_matrix_*")} == {
+        "sr_matrix_val_unseen_finetune.png", "sr_matrix_val_unseen_er.png", "sr_matrix_val_unseen_dual-sr.png"}
+    assert main(["report", *map(str, cond), str(houses), "--out", str(tmp_path / "two"), "-q"]) == 0
+    md = (tmp_path / "two" / "report.md").read_text()
+    assert "Every run is of the" not in md and f"\n| finetune{tag} | val_unseen | -2.50 |" in md
+    assert "\n| finetune | val_unseen | " in md  # the houses run: no tag
+    capsys.readouterr()
