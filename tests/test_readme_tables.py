@@ -13,6 +13,10 @@ from vlncl.report import load_results, summary_rows
 ROOT = Path(__file__).resolve().parents[1]
 
 FINAL_HEADER = "| method | seeds | ST | UT | LA | intransigence | forgetting | ACC | test_unseen SR after (28.2 before) |"
+FINAL_CONDITIONS = FINAL_HEADER.replace("| method |", "| method (conditions stream) |")
+FINAL_COLUMNS = [("seeds", ""), ("st", "{:+.2f}"), ("ut", "{:+.2f}"), ("la", "{:.2f}"), ("intransigence", "{:+.2f}"),
+                 ("forgetting", "{:.2f}"), ("acc", "{:.2f}"), ("test_unseen_after_sr", "{:.1f}")]
+FINAL_FOLDERS = ["results/continual/default-v5-val_unseen-houses", "results/continual/default-v5-val_unseen-conditions"]
 # (the README table's header line, the committed sweep folder, the columns and how each is printed)
 TABLES = [
     ("| method | ST | UT | LA | forgetting | ACC | test_unseen SR after (39.8 before) | wall per run (train + eval) |",
@@ -24,9 +28,8 @@ TABLES = [
      [("st", "{:+.2f}"), ("ut", "{:+.2f}"), ("la", "{:.2f}"), ("forgetting", "{:.2f}"), ("acc", "{:.2f}"),
       ("test_unseen_after_sr", "{:.1f}")]),
     # the final runs (tools/final_runs.py), as far as they are made
-    (FINAL_HEADER, "results/continual/default-v5-val_unseen-houses",
-     [("seeds", ""), ("st", "{:+.2f}"), ("ut", "{:+.2f}"), ("la", "{:.2f}"), ("intransigence", "{:+.2f}"),
-      ("forgetting", "{:.2f}"), ("acc", "{:.2f}"), ("test_unseen_after_sr", "{:.1f}")]),
+    (FINAL_HEADER, FINAL_FOLDERS[0], FINAL_COLUMNS),
+    (FINAL_CONDITIONS, FINAL_FOLDERS[1], FINAL_COLUMNS),
 ]
 
 
@@ -48,7 +51,7 @@ def test_the_readme_table_is_the_report_of_the_committed_runs(header, folder, co
         stats[(r["method"].split(" [")[0], r["metric"])] = r
     rows = _table(header)
     assert rows, header
-    if header == FINAL_HEADER:  # the final runs' table shows every method made so far, each once
+    if header in (FINAL_HEADER, FINAL_CONDITIONS):  # the final runs' table shows every method made so far, each once
         made = {m for m, _ in stats}
         assert sorted(c[0] for c in rows) == sorted(made), (folder, made)
     for cells in rows:
@@ -69,7 +72,8 @@ def test_the_readme_table_is_the_report_of_the_committed_runs(header, folder, co
             assert re.sub(r"\s+", " ", cell) == want, (folder, method, metric, cell, want)
 
 
-def test_the_readme_paired_differences_are_the_reports():
+@pytest.mark.parametrize("folder", FINAL_FOLDERS, ids=lambda f: f.rsplit("-", 1)[1])
+def test_the_readme_paired_differences_are_the_reports(folder):
     """The final runs' paired differences in the README (headline rows against dual-sr): the lines vlncl report
     wrote in the committed report.md, and what the report computes from the committed runs now."""
     import importlib.util
@@ -77,7 +81,7 @@ def test_the_readme_paired_differences_are_the_reports():
     spec = importlib.util.spec_from_file_location("final_runs", ROOT / "tools" / "final_runs.py")
     fr = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(fr)
-    folder = ROOT / "results/continual/default-v5-val_unseen-houses"
+    folder = ROOT / folder
     table = fr.readme_paired_table(folder)
     assert table.count("\n| ") >= 2 and "| dual-sr | finetune |" in table  # rows beyond the header's rule
     report = (folder / "report" / "report.md").read_text()

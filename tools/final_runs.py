@@ -95,7 +95,7 @@ def collect(run: Path, dest: Path) -> str:
 # The README's table of the final runs (tests/test_readme_tables.py checks it against the committed results)
 TABLE_COLUMNS = [("st", "{:+.2f}"), ("ut", "{:+.2f}"), ("la", "{:.2f}"), ("intransigence", "{:+.2f}"),
                  ("forgetting", "{:.2f}"), ("acc", "{:.2f}"), ("test_unseen_after_sr", "{:.1f}")]
-TABLE_HEAD = "| method | seeds | ST | UT | LA | intransigence | forgetting | ACC | {} |"
+TABLE_HEAD = "| {} | seeds | ST | UT | LA | intransigence | forgetting | ACC | {} |"
 
 
 def table_cell(s: dict, form: str) -> str:
@@ -107,7 +107,9 @@ def table_cell(s: dict, form: str) -> str:
 
 
 def readme_table(dest: Path) -> str:
-    """Every method of the committed runs, in vlncl report's order: seeds, then each column's mean ± sample std."""
+    """Every method of the committed runs, in vlncl report's order: seeds, then each column's mean ± sample std.
+    The first column is 'method', or 'method (conditions stream)' for a stream's runs other than houses, so
+    that the README's two tables have headers of their own."""
     from vlncl.report import common_tag, load_results, summary_rows, untag
 
     results = load_results([dest])
@@ -115,7 +117,8 @@ def readme_table(dest: Path) -> str:
     stats = {(untag(r["method"], tag), r["metric"]): r for r in summary_rows(results)}
     before = {f"{s['mean']:.1f}" for (_, metric), s in stats.items() if metric == "test_unseen_before_sr"}
     head = f"test_unseen SR after ({before.pop()} before)" if len(before) == 1 else "test_unseen SR after"
-    lines = [TABLE_HEAD.format(head), "|" + " --- |" * (len(TABLE_COLUMNS) + 2)]
+    first = f"method ({tag.strip()[1:].split(':')[0]} stream)" if tag else "method"
+    lines = [TABLE_HEAD.format(first, head), "|" + " --- |" * (len(TABLE_COLUMNS) + 2)]
     for method in dict.fromkeys(m for m, _ in stats):
         cells = [method, str(stats[(method, "acc")]["n"])] + [table_cell(stats[(method, k)], f) for k, f in TABLE_COLUMNS]
         lines.append("| " + " | ".join(cells) + " |")
