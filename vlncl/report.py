@@ -62,7 +62,7 @@ def load_results(paths: list[str | Path]) -> list[dict]:
     return res
 
 
-def _row(r: dict) -> str:
+def row_name(r: dict) -> str:
     """The method's row name: its registered name, plus any parameter that differs from its defaults.
 
     Two runs of ``dual-sr``, one with ``--set beta=0.3``, are two methods, not two seeds of one; so are
@@ -121,7 +121,7 @@ def check_comparable(results: list[dict]) -> None:
     first: dict[tuple[str, str], dict] = {}
     seeds: dict[tuple[str, str, int], str] = {}
     for r in results:
-        key = (_row(r), r["split"])
+        key = (row_name(r), r["split"])
         a, b = _setting(first.setdefault(key, r)), _setting(r)
         if a != b:
             diff = sorted(k for k in set(a) | set(b) if a.get(k) != b.get(k))
@@ -187,14 +187,14 @@ def _methods(results: list[dict]) -> list[str]:
     from .continual import available
 
     order = {m: i for i, m in enumerate(available())}
-    names = {_row(r): r["method"] for r in results}
+    names = {row_name(r): r["method"] for r in results}
     return sorted(names, key=lambda lab: (order.get(names[lab], len(order)), names[lab], lab))
 
 
 def group(results: list[dict]) -> dict[tuple[str, str], list[dict]]:
     g: dict[tuple[str, str], list[dict]] = defaultdict(list)
     for r in results:
-        g[(_row(r), r["split"])].append(r)
+        g[(row_name(r), r["split"])].append(r)
     return g
 
 
@@ -673,8 +673,8 @@ def write_report(results: list[dict], out: str | Path, failed: list[dict] | None
     heat = []
     seen = set()
     tag = common_tag(results)
-    for r in sorted(results, key=lambda r: (r["split"], _row(r), r["seed"])):
-        k = (_row(r), r["split"])
+    for r in sorted(results, key=lambda r: (r["split"], row_name(r), r["seed"])):
+        k = (row_name(r), r["split"])
         if k in seen:
             continue
         seen.add(k)
@@ -708,7 +708,7 @@ def write_report(results: list[dict], out: str | Path, failed: list[dict] | None
         "## Plots", "",
         *[f"![{f.stem}]({f.name})" for f in curves + heat], "",
         "Machine-readable: `summary.csv`, `summary.json` (mean, std, n per method, split and metric).", "",
-        "## Runs", "", *[f"- `{r['_path']}`: {_row(r)}, {r['split']}, seed {r['seed']}, base agent "
+        "## Runs", "", *[f"- `{r['_path']}`: {row_name(r)}, {r['split']}, seed {r['seed']}, base agent "
           f"{str((r.get('fingerprint') or {}).get('base_checkpoint_sha256', '?'))[:12]}" for r in results], "",
     ]
     rows = summary_rows(results)

@@ -626,9 +626,9 @@ def build_site(sources: list[str | Path], out: str | Path, scenes: str | Path | 
 def _run_record(k: int, r: dict, traj: dict | None, eps: _Episodes | None, condition: str | None, limit: int) -> dict:
     """One run's page data; with recorded trajectories, each cell's episodes are added to ``eps``."""
     from ..continual.protocol import PART
-    from ..report import _row, max_min
+    from ..report import max_min, row_name
 
-    name = _row(r)
+    name = row_name(r)
     rec = {"key": k, "name": name, "method": r["method"], "seed": r["seed"], "split": r["split"],
            "stream": r.get("stream") or "houses", "domains": r["domains"], "path": r["_path"],
            "part": r.get("part") or PART.get(r["split"], "seen"),
