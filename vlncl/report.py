@@ -135,13 +135,21 @@ def check_comparable(results: list[dict]) -> None:
 
 
 # Two-sided 95% quantiles of Student's t, by degrees of freedom (from 31 on, the normal's 1.96 is within 2.5%).
-T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228,
-        11: 2.201, 12: 2.179, 13: 2.160, 14: 2.145, 15: 2.131, 16: 2.120, 17: 2.110, 18: 2.101, 19: 2.093, 20: 2.086,
-        21: 2.080, 22: 2.074, 23: 2.069, 24: 2.064, 25: 2.060, 26: 2.056, 27: 2.052, 28: 2.048, 29: 2.045, 30: 2.042}
+# Student's t 0.975 quantiles, to six decimals (checked against a numerical integration of the t density); past
+# 30 degrees of freedom, the Cornish-Fisher expansion about the normal quantile, within 1e-5 there.
+T975 = {1: 12.706205, 2: 4.302653, 3: 3.182446, 4: 2.776445, 5: 2.570582, 6: 2.446912, 7: 2.364624, 8: 2.306004,
+        9: 2.262157, 10: 2.228139, 11: 2.200985, 12: 2.178813, 13: 2.160369, 14: 2.144787, 15: 2.131450,
+        16: 2.119905, 17: 2.109816, 18: 2.100922, 19: 2.093024, 20: 2.085963, 21: 2.079614, 22: 2.073873,
+        23: 2.068658, 24: 2.063899, 25: 2.059539, 26: 2.055529, 27: 2.051831, 28: 2.048407, 29: 2.045230,
+        30: 2.042272}
 
 
 def t975(df: int) -> float:
-    return T975.get(df, 1.96 + 2.4 / df)
+    if df in T975:
+        return T975[df]
+    z = 1.959964
+    return (z + (z ** 3 + z) / (4 * df) + (5 * z ** 5 + 16 * z ** 3 + 3 * z) / (96 * df ** 2)
+            + (3 * z ** 7 + 19 * z ** 5 + 17 * z ** 3 - 15 * z) / (384 * df ** 3))
 
 
 def _clean(values: list) -> list[float]:
@@ -249,6 +257,8 @@ def run_metric(r: dict, k: str, results: list[dict]):
         return learning_accuracy(r)
     if k == "intransigence":
         return intransigence_of(r, results)
+    if k == "test_unseen_after_sr":  # the unseen houses as built, after the stream (None without test_unseen)
+        return _test(r, "after", "sr")
     return r["metrics"][k]
 
 
@@ -319,7 +329,9 @@ def table_test_unseen(results: list[dict]) -> str:
 
 
 PAIRED_AGAINST = ("finetune", "dual-sr")
-PAIRED_METRICS = ("st", "ut", "la", "forgetting", "acc")
+PAIRED_METRICS = ("st", "ut", "la", "forgetting", "acc", "test_unseen_after_sr")
+PAIRED_HEADS = {"st": "ST", "ut": "UT", "la": "LA", "forgetting": "Forgetting", "acc": "ACC",
+                "test_unseen_after_sr": "test_unseen SR after"}
 
 
 def _stream_key(r: dict) -> tuple:
@@ -328,7 +340,8 @@ def _stream_key(r: dict) -> tuple:
 
 def paired_rows(results: list[dict]) -> list[dict]:
     """Each row against each reference (finetune, dual-sr) of the same split and stream, over their common seeds:
-    the mean paired difference (row minus reference) of ST, UT, forgetting and ACC, and its 95% t-interval."""
+    the mean paired difference (row minus reference) of ST, UT, LA, forgetting, ACC and test_unseen SR after
+    the stream, and its 95% t-interval."""
     g = group(results)
     out = []
     for (label, split), rs in g.items():
@@ -358,8 +371,7 @@ def table_paired(results: list[dict]) -> str:
     rows = paired_rows(results)
     if not rows:
         return "No method shares seeds with finetune or dual-sr here."
-    lines = ["| Method | minus | Split | seeds | " + " | ".join(k.upper() if k in ("st", "ut", "la", "acc") else k.capitalize()
-                                                            for k in PAIRED_METRICS) + " |",
+    lines = ["| Method | minus | Split | seeds | " + " | ".join(PAIRED_HEADS[k] for k in PAIRED_METRICS) + " |",
              "|---|---|---|---|" + "---|" * len(PAIRED_METRICS)]
     by: dict = defaultdict(dict)
     for r in rows:

@@ -47,7 +47,7 @@ def test_methods_and_seeds_then_report(cl_inputs, cl_base, tmp_path, capsys):
 
     assert abs(float(rows[("finetune", "st")]["std"]) - abs(st[0] - st[1]) / math.sqrt(2)) < 1e-4
     lo, hi = float(rows[("finetune", "st")]["ci95_low"]), float(rows[("finetune", "st")]["ci95_high"])
-    assert abs((hi - lo) / 2 - 12.706 * abs(st[0] - st[1]) / 2) < 1e-3
+    assert abs((hi - lo) / 2 - 12.706205 * abs(st[0] - st[1]) / 2) < 1e-4
     # paired differences: cumulative minus finetune, seed by seed
     pair = {p["metric"]: p for p in js["paired"] if p["method"] == "cumulative" and p["against"] == "finetune"}
     jst = [json.loads((root / f"cumulative-seed{k}" / "results.json").read_text())["metrics"]["st"] for k in (0, 1)]
@@ -176,3 +176,37 @@ def test_a_report_of_one_stream_says_its_tag_once(tmp_path, capsys):
     assert "Every run is of the" not in md and f"\n| finetune{tag} | val_unseen | -2.50 |" in md
     assert "\n| finetune | val_unseen | " in md  # the houses run: no tag
     capsys.readouterr()
+
+
+def test_paired_test_unseen_over_the_committed_seeds(tmp_path, capsys):
+    """The paired difference of test_unseen SR after the stream, dual-sr minus finetune over the five committed
+    houses seeds: the mean of the seed-by-seed differences, with Student's t interval (4 degrees of freedom)."""
+    import math
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2] / "results" / "continual" / "default-v5-val_unseen-houses"
+    runs = [root / f"{m}-seed{k}" for m in ("finetune", "dual-sr") for k in range(5)]
+    assert main(["report", *map(str, runs), "--out", str(tmp_path / "rep"), "-q"]) == 0
+    capsys.readouterr()
+    after = {p.name: json.loads((p / "results.json").read_text())["test_unseen"]["after"]["sr"] for p in runs}
+    d = [after[f"dual-sr-seed{k}"] - after[f"finetune-seed{k}"] for k in range(5)]
+    mean = sum(d) / 5
+    half = 2.776445 * math.sqrt(sum((x - mean) ** 2 for x in d) / 4) / math.sqrt(5)
+    js = json.loads((tmp_path / "rep" / "summary.json").read_text())
+    row = next(p for p in js["paired"] if (p["method"], p["against"], p["metric"]) == ("dual-sr", "finetune", "test_unseen_after_sr"))
+    assert row["seeds"] == [0, 1, 2, 3, 4] and abs(row["mean"] - mean) < 1e-9
+    assert abs(row["ci95"][0] - (mean - half)) < 1e-4 and abs(row["ci95"][1] - (mean + half)) < 1e-4
+    md = (tmp_path / "rep" / "report.md").read_text()
+    assert "| ACC | test_unseen SR after |" in md
+    line = next(x for x in md.splitlines() if x.startswith("| dual-sr | finetune | val_unseen | 5 |"))
+    assert line.rstrip(" |").endswith(f"{mean:+.2f} [{mean - half:+.2f}, {mean + half:+.2f}]")
+
+
+def test_t_quantiles_are_students():
+    """The 0.975 quantiles behind every interval: Student's t (R's qt(0.975, df)), in the table and past it."""
+    from vlncl.report import t975
+
+    known = {1: 12.706205, 2: 4.302653, 4: 2.776445, 9: 2.262157, 30: 2.042272, 31: 2.039513, 40: 2.021075,
+             60: 2.000298, 120: 1.979930}
+    for df, q in known.items():
+        assert abs(t975(df) - q) < 5e-6, (df, t975(df), q)
