@@ -726,7 +726,8 @@ def build_parser() -> argparse.ArgumentParser:
                                    "one dataset {scan}_{viewpoint} of shape (36, D) per viewpoint (HAMT/DUET layout). "
                                    "Resumable and crash-safe; --shard splits the work across machines.")
     f.add_argument("--scenes", help="scene-set folder (default: the preset's set, built if missing)")
-    f.add_argument("--out", help="output .h5 (default: WORKDIR/features/<set>-<encoder>-r<R>-fov<V>.h5)")
+    f.add_argument("--out", help="output .h5 (default: WORKDIR/features/<set>-<encoder>-v<EV>-rv<RV>-r<R>-fov<V>[-<condition>-cv<CV>].h5, "
+                   "EV, RV and CV the encoder, renderer and condition versions)")
     f.add_argument("--resolution", type=count(32, 1024), help="pixels per view side, 32 to 1024 (the CNN downsamples "
                    "32 times; default: the preset's: tiny 64, default 128, paper 224)")
     f.add_argument("--vfov", type=real(1.0, 170.0), help="vertical field of view in degrees (default 60)")

@@ -106,3 +106,51 @@ def test_cli_make_episodes_and_stats(tmp_path, tiny_dir, capsys):
     assert "vocabulary:" in text and (out / "stats.png").stat().st_size > 10_000
     rc = main(["dataset-stats", str(tmp_path / "nope")])
     assert rc == 2
+
+
+def test_train_and_continual_on_real_r2r_with_a_feature_file_of_ones_own(tmp_path, capsys):
+    """The README's real-data path: genuine R2R episodes and Matterport graphs, with a HAMT/DUET-layout feature file
+    (random (36, 64) features here: the sample has no images, and this checks the data path, not the vision), a
+    vocabulary from the train instructions, then train-base, evaluate and run-continual. The sample has no
+    val_unseen split, so its val_seen file stands in for it."""
+    if not R2R_SAMPLE.is_dir():
+        pytest.skip(f"{R2R_SAMPLE} is absent: the real-R2R sample lives in ../shared (not shipped with the repo)")
+    import shutil
+
+    import h5py
+    import numpy as np
+
+    data = tmp_path / "r2r"
+    data.mkdir()
+    for f, to in (("R2R_train.json", "R2R_train.json"), ("R2R_val_seen.json", "R2R_val_seen.json"),
+                  ("R2R_val_seen.json", "R2R_val_unseen.json")):
+        shutil.copy(R2R_SAMPLE / f, data / to)
+    conn = R2R_SAMPLE / "connectivity"
+    graphs = Graphs(conn)
+    train = load_episodes(data / "R2R_train.json", graphs)
+    Tokenizer.build([t for e in train for t in e["instructions"]], min_count=1).save(data / "vocab.txt")
+    rng = np.random.default_rng(0)
+    scans = {e["scan"] for e in train} | {e["scan"] for e in load_episodes(data / "R2R_val_seen.json", graphs)}
+    with h5py.File(tmp_path / "feats.h5", "w") as h:
+        for scan in sorted(scans):
+            for vp in graphs[scan].nodes:
+                h[f"{scan}_{vp}"] = rng.standard_normal((36, 64)).astype(np.float32)
+    common = ["--scenes", str(conn), "--features", str(tmp_path / "feats.h5"), "--data", str(data)]
+    ck = tmp_path / "base" / "model.pt"
+    # the default recipe's candidate-attribute loss needs a procedural house's scene.json: refused, with the way out
+    assert main(["train-base", "--preset", "default", "--procs", "1", "--iterations", "1", *common,
+                 "--out", str(tmp_path / "no" / "model.pt")]) == 2
+    err = capsys.readouterr().err
+    assert "scene.json: not found" in err and "--set weights.attr=0" in err and "Traceback" not in err
+    assert main(["train-base", "--preset", "tiny", "--iterations", "2", *common, "--out", str(ck)]) == 0
+    assert main(["evaluate", "--checkpoint", str(ck), "--split", "val_seen", *common, "--out", str(tmp_path / "ev.json")]) == 0
+    ev = json.loads((tmp_path / "ev.json").read_text())
+    n = sum(len(e["instructions"]) for e in load_episodes(data / "R2R_val_seen.json", graphs))
+    assert ev["split"] == "val_seen" and len(ev["trajectories"]) == n and 0 <= ev["metrics"]["sr"] <= 100
+    out = tmp_path / "cl"
+    assert main(["run-continual", "--preset", "tiny", "--domains", "val_unseen", "--iterations", "1", "--base", str(ck),
+                 *common, "--out", str(out), "-q"]) == 0
+    r = json.loads((out / "results.json").read_text())
+    assert sorted(r["domains"]) == sorted({e["scan"] for e in load_episodes(data / "R2R_val_unseen.json", graphs)})
+    assert len(r["sr_matrix"]) == len(r["domains"]) + 1
+    capsys.readouterr()

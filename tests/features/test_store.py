@@ -108,6 +108,25 @@ def test_store_from_before_a_fix_is_refused(full_store, tmp_path, attr, why):
     StoreObservations(old, expect={}).close()
 
 
+def test_a_feature_file_of_ones_own_is_held_to_what_it_records(tmp_path):
+    """A HAMT/DUET-layout file (one (36, D) dataset per viewpoint, no attributes), as train-base and run-continual
+    ask for it on real R2R: taken as it is; one that records another encoder is refused."""
+    import h5py
+
+    asked = {"resolution": 128, "vfov": 60.0, "encoder": "efficientnet-lite0", "condition": "default"}
+    own = tmp_path / "hamt.h5"
+    feats = np.random.default_rng(0).standard_normal((36, 768)).astype(np.float32)
+    with h5py.File(own, "w") as f:
+        f["17DRP5sb8fy_10c252c90fa24ef3b698c6f54d984c5c"] = feats
+    obs = StoreObservations(own, expect=asked)
+    assert obs.dim == 768 and np.array_equal(obs.features("17DRP5sb8fy", "10c252c90fa24ef3b698c6f54d984c5c"), feats)
+    obs.close()
+    with h5py.File(own, "a") as f:
+        f.attrs["encoder"] = "vit-b16"
+    with pytest.raises(VlnclError, match="encoder: store has 'vit-b16', asked for 'efficientnet-lite0'"):
+        StoreObservations(own, expect=asked)
+
+
 def test_shards_merge_to_the_full_store(full_store, tiny_dir, encoder, tmp_path):
     a, b = tmp_path / "s0.h5", tmp_path / "s1.h5"
     render_features(tiny_dir, a, encoder, resolution=RES, workers=0, shard="0/2", progress=False)

@@ -45,7 +45,8 @@ def scene_targets(scene_dir: str | Path) -> dict[str, np.ndarray]:
     for f in ("scene.json", "scene.xml"):
         if not (scene_dir / f).is_file():
             raise VlnclError(f"{scene_dir / f}: not found; the candidate-attribute loss (weights.attr > 0) reads what "
-                             "each viewpoint shows from a procedural scene's scene.json and scene.xml")
+                             "each viewpoint shows from a procedural scene's scene.json and scene.xml; for scans without them (Matterport "
+                             "connectivity graphs), train with --set weights.attr=0")
     scene = read_scene(scene_dir)
     attrs = scene_attributes(scene_dir, scene)
     idx = SceneIndex.from_scene(scene)

@@ -196,6 +196,10 @@ class FeatureStore:
             raise VlnclError(f"{self.path}: dataset {first!r} is {got}, but attribute 'dtype' says {self.settings['dtype']}")
         self.dim = self.dim or int(self._f[first].shape[1])
         if expect is not None:
+            if not str(self.settings.get("renderer", "")).startswith("mujoco-"):
+                # A feature file of your own (HAMT/DUET layout) is held only to the settings it records: one
+                # without attributes has no encoder, resolution or field of view to compare.
+                expect = {k: v for k, v in expect.items() if k in _with_condition(self.settings)}
             expect = {**current_versions(self.settings), **expect}
             diff = _diff(self.settings, expect)
             if diff:
