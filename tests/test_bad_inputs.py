@@ -693,3 +693,12 @@ def test_a_scans_listing_with_a_byte_order_mark(tmp_path):
     p = tmp_path / "scans.txt"
     p.write_bytes("\ufeff17DRP5sb8fy\nPm6F8kyY3z2\n".encode("utf-8"))
     assert read_id_list(p, "scan id") == ["17DRP5sb8fy", "Pm6F8kyY3z2"]
+
+
+def test_the_readme_counts_these_cases():
+    """The README's count of the bad inputs above, and of the fewest and most per command, is this table's."""
+    from collections import Counter
+
+    per = Counter(i.split("/")[0] for i, _ in CASES)
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    assert f"a table of {len(CASES)} such inputs ({min(per.values())} to {max(per.values())} per command)" in readme
