@@ -37,7 +37,8 @@ def test_every_room_type_has_required_pieces():
 
 # default-v3's 64 houses take 100 s to build on 2 cores, so the test builds a fixed sample of them:
 # houses whose first floor plan could not hold their required furniture (plans 1 and 2: measured on
-# default-v3 seed 0, where 9 of 64 houses need another plan) and houses built on their first plan.
+# default-v3 seed 0, where 12 of 64 houses need another plan: 3, 5, 9, 18, 19, 22, 30, 34, 46, 49, 50 and 53)
+# and houses built on their first plan.
 # `make main` builds the whole set, and build_house itself refuses a plan with a missing required piece.
 DEFAULT_SAMPLE = {"house03": 2, "house05": 1, "house09": 1, "house63": 0}
 
