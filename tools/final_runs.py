@@ -110,14 +110,15 @@ def readme_table(dest: Path) -> str:
     """Every method of the committed runs, in vlncl report's order: seeds, then each column's mean ± sample std.
     The first column is 'method', or 'method (conditions stream)' for a stream's runs other than houses, so
     that the README's two tables have headers of their own."""
-    from vlncl.report import common_tag, load_results, summary_rows, untag
+    from vlncl.report import common_tag, load_results, shared_stream, summary_rows, untag
 
     results = load_results([dest])
     tag = common_tag(results)  # the conditions stream's: said once, above the table
     stats = {(untag(r["method"], tag), r["metric"]): r for r in summary_rows(results)}
     before = {f"{s['mean']:.1f}" for (_, metric), s in stats.items() if metric == "test_unseen_before_sr"}
     head = f"test_unseen SR after ({before.pop()} before)" if len(before) == 1 else "test_unseen SR after"
-    first = f"method ({tag.strip()[1:].split(':')[0]} stream)" if tag else "method"
+    shared = shared_stream(results)
+    first = f"method ({shared[0]} stream)" if shared else "method"
     lines = [TABLE_HEAD.format(first, head), "|" + " --- |" * (len(TABLE_COLUMNS) + 2)]
     for method in dict.fromkeys(m for m, _ in stats):
         cells = [method, str(stats[(method, "acc")]["n"])] + [table_cell(stats[(method, k)], f) for k, f in TABLE_COLUMNS]

@@ -628,12 +628,15 @@ def _took(t: float) -> str:
 
 
 def cmd_report(a: argparse.Namespace) -> int:
-    from .report import check_report_out, load_results, table_transfer, write_report
+    from .report import check_report_out, common_tag, load_results, table_transfer, untag, write_report
 
     check_report_out(a.out)
     results = load_results(a.runs)
     path = write_report(results, a.out)
-    print(table_transfer(results))
+    tag = common_tag(results)
+    if tag:  # as the report does: the stream said once, not on every row
+        print(f"every run: {tag.strip()}")
+    print(untag(table_transfer(results), tag))
     print(f"\nreport: {path}")
     return 0
 

@@ -85,15 +85,27 @@ def row_name(r: dict) -> str:
 
 def _stream_tag(r: dict) -> str:
     """What a row name carries after the method for a run of another stream than houses: ' [conditions: dim, ...]'."""
-    stream = r.get("stream") or "houses"
-    return "" if stream == "houses" else f" [{stream}: {', '.join(r.get('conditions') or [])}]"
+    return _tag(r.get("stream") or "houses", r.get("conditions") or [])
+
+
+def _tag(stream: str, conditions: list[str]) -> str:
+    return "" if stream == "houses" else f" [{stream}: {', '.join(conditions)}]"
+
+
+def shared_stream(results: list[dict]) -> tuple[str, list[str]] | None:
+    """The (stream, conditions) every run shares; None where they differ or all are of the houses stream."""
+    keys = {(r.get("stream") or "houses", tuple(r.get("conditions") or [])) for r in results}
+    if len(keys) != 1:
+        return None
+    stream, conditions = keys.pop()
+    return None if stream == "houses" else (stream, list(conditions))
 
 
 def common_tag(results: list[dict]) -> str:
     """The stream tag every run shares ('' where they differ or are all of the houses stream). The report states
     it once above its tables and leaves it off their row names, which it would otherwise make three times longer."""
-    tags = {_stream_tag(r) for r in results}
-    return tags.pop() if len(tags) == 1 else ""
+    shared = shared_stream(results)
+    return "" if shared is None else _tag(*shared)
 
 
 def untag(text: str, tag: str) -> str:
@@ -532,13 +544,11 @@ def _save(fig, path: Path) -> None:
     atomic_write_bytes(path, buf.getvalue())
 
 
-def _labels(names: list[str]) -> tuple[dict[str, str], str]:
-    """Plot labels: the stream tag (' [conditions: ...]') that every name shares moves to the title, so a legend of
+def _labels(names: list[str], runs: list[dict]) -> tuple[dict[str, str], str]:
+    """Plot labels: the stream tag (' [conditions: ...]') that every run shares moves to the title, so a legend of
     long condition lists does not squeeze the axes away."""
-    tags = {n[n.index(" ["):] if " [" in n else "" for n in names}
-    if len(tags) == 1 and (tag := next(iter(tags))):
-        return {n: n[: -len(tag)] for n in names}, tag.strip()
-    return {n: n for n in names}, ""
+    tag = common_tag(runs)
+    return {n: untag(n, tag) for n in names}, tag.strip()
 
 
 def _style(i: int) -> dict:
@@ -556,7 +566,7 @@ def plot_curves(results: list[dict], out: Path) -> list[Path]:
         if not ms:
             continue
         fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=120)
-        label, tag = _labels(ms)
+        label, tag = _labels(ms, [r for m in ms for r in g[(m, s)]])
         for i, m in enumerate(ms):
             curves = [_curve(r) for r in g[(m, s)]]
             n = min(len(c[1]) for c in curves)
@@ -593,7 +603,7 @@ def plot_st_la(results: list[dict], out: Path) -> list[Path]:
         if not ms:
             continue
         fig, ax = plt.subplots(figsize=(7.2, 5.4), dpi=120)
-        label, tag = _labels(ms)
+        label, tag = _labels(ms, [r for m in ms for r in g[(m, s)]])
         for i, m in enumerate(ms):
             la = _stat([learning_accuracy(r) for r in g[(m, s)]])
             st = _stat([r["metrics"]["st"] for r in g[(m, s)]])
@@ -730,8 +740,8 @@ def write_report(results: list[dict], out: str | Path, failed: list[dict] | None
     path = out / "report.md"
     md = [untag(line, tag) for line in md]
     if tag:  # said once, not on every row
-        stream, conditions = tag.strip()[1:-1].split(": ", 1)
-        md[2:2] = [f"Every run is of the {stream} stream ({conditions}): the tables leave `{tag.strip()}` off "
-                   "the method names.", ""]
+        stream, conditions = shared_stream(results)
+        md[2:2] = [f"Every run is of the {stream} stream ({', '.join(conditions)}): the tables leave `{tag.strip()}` "
+                   "off the method names.", ""]
     atomic_write_text(path, "\n".join(md))
     return path

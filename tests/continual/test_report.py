@@ -164,7 +164,11 @@ def test_a_report_of_one_stream_says_its_tag_once(tmp_path, capsys):
     cond = [root / "default-v5-val_unseen-conditions" / f"{m}-seed0" for m in ("finetune", "er", "dual-sr")]
     houses = root / "default-v5-val_unseen-houses" / "finetune-seed0"
     tag = " [conditions: dim, night, warm-sun, cold-fluorescent, refinished, robot-low, wide-fov, noisy]"
+    capsys.readouterr()
     assert main(["report", *map(str, cond), "--out", str(tmp_path / "one"), "-q"]) == 0
+    printed = capsys.readouterr().out  # the console table too: the tag once, above it
+    assert printed.startswith(f"every run: {tag.strip()}\n") and printed.count("[conditions") == 1
+    assert "\n| finetune | – | – | +6.31 | 1 |" in printed
     md = (tmp_path / "one" / "report.md").read_text()
     assert md.count("[conditions") == 1 and "Every run is of the conditions stream (dim, night, warm-sun," in md
     assert "\n| finetune | val_unseen | -2.50 | +6.31 |" in md and "\n| dual-sr | finetune | val_unseen | 1 |" in md
@@ -172,6 +176,7 @@ def test_a_report_of_one_stream_says_its_tag_once(tmp_path, capsys):
     assert {p.name for p in (tmp_path / "one").glob("sr_matrix_*")} == {
         "sr_matrix_val_unseen_finetune.png", "sr_matrix_val_unseen_er.png", "sr_matrix_val_unseen_dual-sr.png"}
     assert main(["report", *map(str, cond), str(houses), "--out", str(tmp_path / "two"), "-q"]) == 0
+    assert f"\n| finetune{tag} | – | – | +6.31 | 1 |" in capsys.readouterr().out  # two streams: each row its own
     md = (tmp_path / "two" / "report.md").read_text()
     assert "Every run is of the" not in md and f"\n| finetune{tag} | val_unseen | -2.50 |" in md
     assert "\n| finetune | val_unseen | " in md  # the houses run: no tag
