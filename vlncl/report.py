@@ -680,6 +680,16 @@ def check_report_out(out: str | Path) -> Path:
     return out
 
 
+def _report_files(out: Path) -> set[str]:
+    """The files the report last written in ``out`` says it wrote (its summary.json's ``files``): only these are
+    ever removed, so a PNG of one's own put in a report folder stays."""
+    try:
+        files = read_json(out / "summary.json").get("files")
+    except (OSError, VlnclError, AttributeError):  # no report yet, or an older one that did not list its files
+        return set()
+    return {f for f in files if isinstance(f, str) and "/" not in f} if isinstance(files, list) else set()
+
+
 @holds_lock("out", "report")
 def write_report(results: list[dict], out: str | Path, failed: list[dict] | None = None) -> Path:
     """Writes ``out/report.md`` and its PNGs for results from :func:`load_results`; returns the Markdown path.
@@ -691,6 +701,7 @@ def write_report(results: list[dict], out: str | Path, failed: list[dict] | None
     check_comparable(results)
     out = check_report_out(out)
     out.mkdir(parents=True, exist_ok=True)
+    before = _report_files(out)
     curves = plot_curves(results, out) + plot_st_la(results, out)
     heat = []
     seen = set()
@@ -735,8 +746,13 @@ def write_report(results: list[dict], out: str | Path, failed: list[dict] | None
     ]
     rows = summary_rows(results)
     atomic_write_text(out / "summary.csv", _csv(rows))
+    files = sorted({f.name for f in curves + heat} | {"report.md", "summary.csv", "summary.json"})
     atomic_write_json(out / "summary.json", {"rows": rows, "paired": paired_rows(results),
-                                              "runs": [r["_path"] for r in results], "failed": failed})
+                                              "runs": [r["_path"] for r in results], "failed": failed,
+                                              "files": files})
+    for name in before - set(files):  # a plot of the last report that this one has not (a row gone): not kept stale
+        if name.endswith(".png"):
+            (out / name).unlink(missing_ok=True)
     path = out / "report.md"
     md = [untag(line, tag) for line in md]
     if tag:  # said once, not on every row

@@ -215,3 +215,28 @@ def test_t_quantiles_are_students():
              60: 2.000298, 120: 1.979930}
     for df, q in known.items():
         assert abs(t975(df) - q) < 5e-6, (df, t975(df), q)
+
+
+def test_a_report_written_again_removes_only_its_own_stale_plots(tmp_path, capsys):
+    """A row gone from the runs takes its SR-matrix plot with it; a PNG of one's own in the folder stays, and so
+    does every plot of a report that did not list what it wrote (an older one)."""
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2] / "results" / "continual" / "default-v5-val_unseen-houses"
+    runs = [str(root / f"{m}-seed0") for m in ("finetune", "er", "dual-sr")]
+    out = tmp_path / "rep"
+    assert main(["report", *runs, "--out", str(out), "-q"]) == 0
+    assert (out / "sr_matrix_val_unseen_er.png").is_file()
+    assert "sr_matrix_val_unseen_er.png" in json.loads((out / "summary.json").read_text())["files"]
+    (out / "mine.png").write_bytes((out / "sr_matrix_val_unseen_er.png").read_bytes())  # one's own plot
+    assert main(["report", runs[0], runs[2], "--out", str(out), "-q"]) == 0
+    assert not (out / "sr_matrix_val_unseen_er.png").exists() and (out / "mine.png").is_file()
+    assert {p.name for p in out.glob("sr_matrix_*")} == {"sr_matrix_val_unseen_finetune.png",
+                                                       "sr_matrix_val_unseen_dual-sr.png"}
+    js = json.loads((out / "summary.json").read_text())
+    del js["files"]  # as an older report wrote it
+    (out / "summary.json").write_text(json.dumps(js))
+    (out / "sr_matrix_val_unseen_old.png").write_bytes(b"\x89PNG")
+    assert main(["report", runs[0], "--out", str(out), "-q"]) == 0
+    assert (out / "sr_matrix_val_unseen_old.png").is_file() and (out / "sr_matrix_val_unseen_dual-sr.png").is_file()
+    capsys.readouterr()
