@@ -1,4 +1,4 @@
-"""The README's continual tables of the current benchmark are traceable: every cell is what `vlncl report` computes
+"""The README's continual tables, and its tables of what each condition costs the agent, are traceable: every cell is what `vlncl report` computes
 from the committed results (results/continual/...), so a number cannot drift from its runs unnoticed."""
 
 from __future__ import annotations
@@ -125,3 +125,35 @@ def test_the_readme_walk_table_is_the_committed_evaluation(path):
             for b in buckets:  # every episode succeeds or fails in one way
                 assert b["sr"] + b["passed_goal"] + b["stopped_short"] + b["elsewhere"] == pytest.approx(100, abs=0.01)
     assert walk_table(doc) in (ROOT / "README.md").read_text(), f"the README does not show {path} as walk_table prints it"
+
+
+CONDITION_TABLE = "| condition | kind | SR | SR - default [95%] | SPL | NE (m) | OSR | nDTW |"
+
+
+@pytest.mark.parametrize("summary, first", [("results/conditions/base-default-v5-val_unseen.json", "current benchmark"),
+                                            ("results/conditions/base-default-val_unseen.json", "previous benchmark")])
+def test_readme_conditions_tables_are_the_committed_measurements(summary, first):
+    """Both tables of what each condition costs the base agent print tools/measure_conditions.py's committed summary."""
+    import json
+
+    text = (ROOT / "README.md").read_text()
+    at = text.index(f"**What each condition costs the agent, on the {first}**")
+    lines = text[at:].splitlines()
+    i = lines.index(CONDITION_TABLE) + 2
+    rows = {}
+    while lines[i].startswith("|"):
+        cells = [c.strip() for c in lines[i].strip("|").split("|")]
+        rows[cells[0]] = cells[1:]
+        i += 1
+    js = json.loads((ROOT / summary).read_text())
+    for name, r in js["conditions"].items():
+        m = r["metrics"]
+        diff = "" if name == "default" else "{:+.1f} [{:+.1f}, {:+.1f}]".format(r["sr_minus_default"], *r["sr_minus_default_95"])
+        want = [r["kind"] if name != "default" else "", f"{m['sr']:.1f}", diff, f"{m['spl']:.1f}", f"{m['ne']:.2f}",
+                f"{m['osr']:.1f}", f"{m['ndtw']:.1f}"]
+        assert rows.pop(f"`{name}`") == want, name
+    m = js["random_walk"]
+    walk = rows.pop("random walk (5 steps; it does not look)")
+    assert [walk[1], walk[3], walk[4], walk[5], walk[6]] == [f"{m['sr']:.1f}", f"{m['spl']:.1f}", f"{m['ne']:.2f}",
+                                                           f"{m['osr']:.1f}", f"{m['ndtw']:.1f}"]
+    assert not rows, f"rows of no committed measurement: {sorted(rows)}"
