@@ -1,5 +1,7 @@
-"""The README's continual tables, and its tables of what each condition costs the agent, are traceable: every cell is what `vlncl report` computes
-from the committed results (results/continual/...), so a number cannot drift from its runs unnoticed."""
+"""The README's tables of committed measurements are traceable: every cell of a continual table is what `vlncl
+report` computes from the committed runs (results/continual/...), and every cell of a table of what each condition
+costs the agent is tools/measure_conditions.py's committed summary (results/conditions/...), so a number cannot
+drift from its source unnoticed."""
 
 from __future__ import annotations
 
