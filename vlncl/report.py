@@ -164,6 +164,63 @@ def t975(df: int) -> float:
             + (3 * z ** 7 + 19 * z ** 5 + 17 * z ** 3 - 15 * z) / (384 * df ** 3))
 
 
+def _betainc(a: float, b: float, x: float) -> float:
+    """The regularised incomplete beta function I_x(a, b), by its continued fraction (modified Lentz)."""
+    if x <= 0.0:
+        return 0.0
+    if x >= 1.0:
+        return 1.0
+    if x > (a + 1.0) / (a + b + 2.0):  # the fraction converges fast below this point: use the symmetry
+        return 1.0 - _betainc(b, a, 1.0 - x)
+    front = math.exp(math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b) + a * math.log(x) + b * math.log1p(-x)) / a
+    tiny = 1e-300
+    f, c, d = tiny, tiny, 0.0
+    for i in range(400):
+        m = i // 2
+        if i == 0:
+            num = 1.0
+        elif i % 2 == 0:
+            num = m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m))
+        else:
+            num = -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1))
+        d = 1.0 + num * d
+        d = 1.0 / (d if abs(d) > tiny else tiny)
+        c = 1.0 + num / c
+        c = c if abs(c) > tiny else tiny
+        f *= c * d
+        if abs(c * d - 1.0) < 1e-15:
+            break
+    return front * f
+
+
+def t_p_value(t: float, df: int) -> float:
+    """Two-sided p-value of Student's t with ``df`` degrees of freedom: P(|T| >= |t|) = I_{df/(df+t^2)}(df/2, 1/2)."""
+    return _betainc(df / 2.0, 0.5, df / (df + t * t))
+
+
+def paired_p(values: list) -> float | None:
+    """The paired t-test's two-sided p-value that the mean of ``values`` is zero; None for fewer than two values,
+    and where every value is the same (up to float rounding): with no spread the test is undefined. The success
+    rates are counts over a few dozen episodes, so two seeds can give the same difference to the last bit but
+    one (perpr minus dual-sr's ST, seeds 0 and 1 of the conditions stream: -1.0714285714285734 and -...716),
+    and a t of 1e15 is no evidence."""
+    m, sd, n = _stat(values)
+    if n < 2 or sd <= 1e-9 * max(1.0, abs(m)):
+        return None
+    return t_p_value(m / (sd / math.sqrt(n)), n - 1)
+
+
+def holm(ps: list[float]) -> list[float]:
+    """Holm's step-down adjustment of a family's p-values (each multiplied by the number not yet passed, kept
+    monotone, capped at 1), in the order given."""
+    order = sorted(range(len(ps)), key=lambda i: ps[i])
+    out, run = [0.0] * len(ps), 0.0
+    for rank, i in enumerate(order):
+        run = max(run, min(1.0, (len(ps) - rank) * ps[i]))
+        out[i] = run
+    return out
+
+
 def _clean(values: list) -> list[float]:
     return [float(x) for x in values if x is not None and not (isinstance(x, float) and math.isnan(x))]
 
@@ -372,10 +429,22 @@ def paired_rows(results: list[dict]) -> list[dict]:
                 if any(x is None or y is None for x, y in pairs):  # undefined (an offline method's ST)
                     continue
                 d = [x - y for x, y in pairs]
-                ci = interval(d)
+                ci, p = interval(d), paired_p(d)
                 out.append({"method": label, "against": ref_label, "split": split, "metric": k,
                             "mean": float(np.mean(d)), "ci95": None if ci is None else [ci[0], ci[1]],
-                            "significant": ci is not None and (ci[0] > 0 or ci[1] < 0), "seeds": seeds})
+                            "significant": p is not None and (ci[0] > 0 or ci[1] < 0), "seeds": seeds, "p": p})
+    # Holm's family: every comparison the report makes on one metric, split and stream, each pair of rows once
+    # (dual-sr minus finetune and finetune minus dual-sr are one test, so both get the same adjusted p)
+    families: dict = defaultdict(dict)
+    for r in out:
+        if r["p"] is not None:
+            families[(r["split"], _stream_key(g[(r["method"], r["split"])][0]), r["metric"])].setdefault(
+                frozenset((r["method"], r["against"])), []).append(r)
+    for pairs in families.values():
+        tests = list(pairs.values())
+        for rows, q in zip(tests, holm([rows[0]["p"] for rows in tests])):
+            for r in rows:
+                r["p_holm"], r["family_size"], r["significant_holm"] = q, len(tests), q < 0.05
     return out
 
 
@@ -399,6 +468,7 @@ def table_paired(results: list[dict]) -> str:
             t = signed_zero("{:+.2f}", c["mean"])
             if c["ci95"] is not None:
                 t += f" [{signed_zero('{:+.2f}', c['ci95'][0])}, {signed_zero('{:+.2f}', c['ci95'][1])}]" + (" *" if c["significant"] else "")
+                t += " †" if c.get("significant_holm") else ""
             txt.append(t)
         lines.append(f"| {m} | {ref} | {split} | {len(next(iter(cells.values()))['seeds'])} | " + " | ".join(txt) + " |")
     return "\n".join(lines)
@@ -736,7 +806,11 @@ def write_report(results: list[dict], out: str | Path, failed: list[dict] | None
         "## test_unseen before and after continual learning (the paper's Table 2)", "", table_test_unseen(results), "",
         "## Paired differences over common seeds", "",
         "Each method minus finetune and minus dual-sr, seed by seed (for a seed, every method meets the same domain "
-        "order and batches), then the mean and its 95% t-interval; * marks an interval that excludes zero.", "",
+        "order and batches), then the mean and its 95% t-interval; * marks an interval that excludes zero (paired t-test, "
+        "p < 0.05, each comparison alone). † marks a difference that stays significant after Holm's correction over "
+        "its family: every comparison of this table on the same metric and split, each pair of rows once (summary.json: "
+        "`p`, `p_holm`, `family_size`). Where no method differed, about one * in twenty would appear by chance alone. "
+        "A difference that is the same for every seed has no spread to test, and is marked neither way.", "",
         table_paired(results), "",
         "## Plots", "",
         *[f"![{f.stem}]({f.name})" for f in curves + heat], "",

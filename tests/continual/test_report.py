@@ -240,3 +240,37 @@ def test_a_report_written_again_removes_only_its_own_stale_plots(tmp_path, capsy
     assert main(["report", runs[0], "--out", str(out), "-q"]) == 0
     assert (out / "sr_matrix_val_unseen_old.png").is_file() and (out / "sr_matrix_val_unseen_dual-sr.png").is_file()
     capsys.readouterr()
+
+
+def test_p_values_are_students_and_holm_steps_down(tmp_path, capsys):
+    """The paired t-test's p-values (the regularised incomplete beta), Holm's adjustment, and how the report
+    uses them: one family per metric and split, each pair of rows once."""
+    import math
+    from pathlib import Path
+
+    from vlncl.report import holm, paired_p, t975, t_p_value
+
+    for df in [*range(1, 31), 40, 120]:
+        assert abs(t_p_value(t975(df), df) - 0.05) < 1e-6, df  # the quantiles behind the intervals
+    for t in (0.0, 0.4, 2.0, 9.0, 300.0):  # closed forms for 1 and 2 degrees of freedom
+        assert abs(t_p_value(t, 1) - (1 - 2 / math.pi * math.atan(t))) < 1e-12
+        assert abs(t_p_value(t, 2) - (1 - t / math.sqrt(2 + t * t))) < 1e-12
+    assert abs(paired_p([1.0, 2.0, 3.0]) - (1 - 2 * math.sqrt(3) / math.sqrt(14))) < 1e-12  # t = 2 sqrt(3), df 2
+    assert paired_p([-1.0714285714285734, -1.0714285714285716]) is None  # no spread but rounding: untested
+    assert paired_p([0.0, 0.0, 0.0]) is None and paired_p([2.0]) is None
+    assert holm([0.01, 0.04, 0.03, 0.5]) == [0.04, 0.09, 0.09, 0.5]  # 4p, then max(3p, before), 2p kept monotone
+    root = Path(__file__).resolve().parents[2] / "results" / "continual" / "default-v5-val_unseen-houses"
+    runs = [str(root / f"{m}-seed{k}") for m in ("finetune", "ewc", "dual-sr") for k in range(5)]
+    assert main(["report", *runs, "--out", str(tmp_path / "rep"), "-q"]) == 0
+    capsys.readouterr()
+    rows = json.loads((tmp_path / "rep" / "summary.json").read_text())["paired"]
+    la = {(r["method"], r["against"]): r for r in rows if r["metric"] == "la"}
+    # three rows, three pairs: ewc-finetune, dual-sr-finetune (= finetune-dual-sr) and ewc-dual-sr
+    assert {r["family_size"] for r in la.values()} == {3}
+    assert la[("dual-sr", "finetune")]["p_holm"] == la[("finetune", "dual-sr")]["p_holm"]
+    ps = sorted({(r["p"], r["p_holm"]) for r in la.values()})
+    assert [q for _, q in ps] == sorted(q for _, q in ps) and all(q >= p for p, q in ps)
+    assert ps[0][1] == min(1.0, 3 * ps[0][0])  # the smallest is multiplied by the family's size
+    assert ps[0][1] < 0.05 and la[("ewc", "finetune")]["p"] == ps[0][0]  # EWC learns each house less: p 0.0001
+    md = (tmp_path / "rep" / "report.md").read_text()
+    assert next(x for x in md.splitlines() if x.startswith("| ewc | finetune | val_unseen | 5 |")).count("* †") >= 1
