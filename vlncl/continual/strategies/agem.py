@@ -3,6 +3,16 @@
 The new tasks' gradient g is projected when it conflicts with the gradient
 g_ref of a replay batch from a reservoir memory:
 g <- g - (g . g_ref) / (g_ref . g_ref) * g_ref  if  g . g_ref < 0.
+
+Departures from the paper:
+
+* The memory is a reservoir of ``memory_size`` distinct tasks over the whole stream
+  (as er's), not an episodic memory filled per task; g_ref is the gradient of one
+  batch of ``replay_size`` memories drawn uniformly from it, as in the paper.
+* Both gradients come from the shared optimiser's backward pass, so each is clipped
+  to norm ``grad_clip`` (2) before the projection; the paper does not clip. The
+  projected g is then applied by the same plain SGD step as every method's.
+* The projection is over the whole parameter vector, as in the paper.
 """
 
 from __future__ import annotations

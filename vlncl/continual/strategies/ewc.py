@@ -8,6 +8,13 @@ The objective is the task loss plus  lambda / 2 * sum F_hat (theta - theta*)^2.
 
 Our choices where the papers are silent or do not fit this optimiser:
 
+* F is the squared gradient of a batch's mean loss (``batch_size`` tasks), averaged
+  over ``fisher_batches`` batches, not the mean of per-sample squared gradients that
+  the empirical Fisher is: per-sample gradients would take one backward pass per
+  episode. The batch form is smaller, by up to the batch size, where samples' gradients
+  disagree, and the normalisation below removes its overall scale; what it changes is
+  the relative weight of parameters whose per-sample gradients cancel in the mean.
+  It is taken with the model in training mode (dropout on), as training sees it.
 * F_hat = F / mean(F), so lambda does not depend on the loss scale (raw squared
   gradients here are about 1e-6 per element). With lambda = 1 a parameter of
   average importance feels a unit-curvature spring to its anchor.

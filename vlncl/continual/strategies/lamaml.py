@@ -2,14 +2,18 @@
 
 Per iteration, with a reservoir memory as in the paper:
 
-1. inner (look-ahead) step on the new tasks: theta' = theta - relu(alpha) o g_in;
+1. inner (look-ahead) step on the new tasks: theta' = theta - alpha o g_in;
 2. meta-loss on the new tasks plus ``replay_size`` memories, at theta': g_meta;
 3. alpha follows the meta-gradient dL_meta/d alpha = -g_meta o g_in
    (see :class:`vlncl.continual.base.LearnedRates` for the log-space step);
-4. theta <- theta - relu(alpha) o g_meta (the first-order update of the weights).
+4. theta <- theta - alpha o g_meta (the first-order update of the weights).
 
-Our simplification: the inner step takes the new tasks as one batch rather than
-one sample at a time. It costs two gradients per iteration.
+Departures: the inner step takes the new tasks as one batch rather than one sample
+at a time; the paper keeps alpha usable by clipping it with relu in the update, we
+keep it positive by its log-space step, normalised per tensor and bounded
+(:class:`vlncl.continual.base.LearnedRates`), because the paper's plain SGD step on
+alpha would not move it at this model's gradient scale; the gradients are clipped
+to norm ``grad_clip`` by the shared optimiser. It costs two gradients per iteration.
 """
 
 from __future__ import annotations

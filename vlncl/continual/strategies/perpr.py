@@ -6,6 +6,12 @@ cross-entropy), and the highest-perplexity ones are kept. The memory is split
 equally between the domains seen (``memory_size`` in all); when a domain
 arrives, each older domain keeps its highest-perplexity memories. Replay draws
 ``replay_size`` memories uniformly.
+
+Where CVLN is silent (our choices): the equal split of the memory between the
+domains seen; the uniform replay draw; scoring every task of the domain's
+adaptation stream once, at the end of the domain, teacher-forced and without
+dropout; ties broken by instruction id. Replayed episodes are trained on with the
+same loss as new ones.
 """
 
 from __future__ import annotations
