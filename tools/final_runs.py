@@ -17,7 +17,7 @@ run's is an error, not overwritten (it came from another base agent or other inp
 
 The plan (issue 19): five seeds of the headline methods and the step-size-matched controls, three of the rest,
 in the order seeds 0-2 of everything (headline first), then seeds 3-4 of the headline, so that a session
-stopped part-way has whole seeds of many methods rather than many seeds of a few.
+stopped part-way has whole seeds of many methods rather than many seeds of a few; then the tuned EWC (TUNED).
 """
 
 from __future__ import annotations
@@ -46,6 +46,11 @@ REST = [
     ("dual-sr", ("beta=0.25",)), ("dual-sr", ("beta=0.75",)), ("dual-sr", ("beta=1.0",)),
     ("ewc", ("lam=0.1",)), ("ewc", ("lam=10",)), ("ewc", ("lam=100",)),
 ]
+# Added after the 81 runs above were made on the houses stream (a reviewer's point: the five-seed ewc row is lambda
+# = 1, fixed before the sweep, and the sweep's pick, 0.1, was its lowest value and scored on the seeds that picked
+# it): the sweep's pick at seeds 3 and 4 too, seeds that did not pick it, and a lower lambda at seeds 0-2, so that
+# the pick is not at the sweep's edge. Made last, so that the plan above is unchanged and still made first.
+TUNED = [(("ewc", ("lam=0.1",)), (3, 4)), (("ewc", ("lam=0.01",)), (0, 1, 2))]
 # The conditions stream as its default-v3 table was measured: every condition but the default, each over all the
 # split's houses, scored on 40 held-out paths per domain, with --observations live: a viewpoint is rendered under
 # its condition when a run first needs it and kept in that condition's store (each run writes its own part files,
@@ -58,6 +63,7 @@ def plan() -> list[tuple[str, tuple, int]]:
     """Every (method, sets, seed), in the order they are made."""
     out = [(m, s, seed) for seed in range(3) for m, s in HEADLINE + REST]
     out += [(m, s, seed) for seed in (3, 4) for m, s in HEADLINE]
+    out += [(m, s, seed) for (m, s), seeds in TUNED for seed in seeds]
     return out
 
 
