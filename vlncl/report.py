@@ -810,7 +810,9 @@ def write_report(results: list[dict], out: str | Path, failed: list[dict] | None
         "p < 0.05, each comparison alone). † marks a difference that stays significant after Holm's correction over "
         "its family: every comparison of this table on the same metric and split, each pair of rows once (summary.json: "
         "`p`, `p_holm`, `family_size`). Where no method differed, about one * in twenty would appear by chance alone. "
-        "A difference that is the same for every seed has no spread to test, and is marked neither way.", "",
+        "A difference that is the same for every seed has no spread to test, and is marked neither way. Intransigence "
+        "has no column: against the same seed's joint run, a difference of intransigence is minus the difference of "
+        "LA.", "",
         table_paired(results), "",
         "## Plots", "",
         *[f"![{f.stem}]({f.name})" for f in curves + heat], "",
