@@ -133,13 +133,14 @@ def readme_table(dest: Path) -> str:
 
 
 def readme_paired_table(dest: Path) -> str:
-    """The report's paired differences that the README shows: each headline row minus dual-sr, and dual-sr minus
-    finetune, over their common seeds, each line as ``vlncl report`` writes it in ``report.md``."""
+    """The report's paired differences that the README shows: each headline row and each TUNED row minus dual-sr,
+    and dual-sr minus finetune, over their common seeds, each line as ``vlncl report`` writes it in ``report.md``."""
     from vlncl.report import common_tag, load_results, row_name, table_paired, untag
 
     results = load_results([dest])
     tag = common_tag(results)
-    names = {run_folder_name(m, s, seed) for m, s, seed in plan() if (m, s) in HEADLINE}
+    shown = HEADLINE + [row for row, _ in TUNED]
+    names = {run_folder_name(m, s, seed) for m, s, seed in plan() if (m, s) in shown}
     labels = {untag(row_name(r), tag) for r in results if Path(r["_path"]).parent.name in names}
     lines = untag(table_paired(results), tag).splitlines()
     keep = []
