@@ -159,3 +159,22 @@ def test_readme_conditions_tables_are_the_committed_measurements(summary, first)
     assert [walk[1], walk[3], walk[4], walk[5], walk[6]] == [f"{m['sr']:.1f}", f"{m['spl']:.1f}", f"{m['ne']:.2f}",
                                                            f"{m['osr']:.1f}", f"{m['ndtw']:.1f}"]
     assert not rows, f"rows of no committed measurement: {sorted(rows)}"
+
+
+def test_the_final_runs_plan_is_the_readmes():
+    """The plan of tools/final_runs.py: the README's 86 runs a stream, the first 81 (made before the tuned EWC was
+    added) unchanged and first, then the tuned EWC; every run with a folder of its own."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("final_runs", ROOT / "tools" / "final_runs.py")
+    fr = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(fr)
+    plan = fr.plan()
+    first = [(m, s, seed) for seed in range(3) for m, s in fr.HEADLINE + fr.REST]
+    first += [(m, s, seed) for seed in (3, 4) for m, s in fr.HEADLINE]
+    assert len(first) == 81 and plan[:81] == first
+    assert plan[81:] == [("ewc", ("lam=0.1",), 3), ("ewc", ("lam=0.1",), 4)] + [("ewc", ("lam=0.01",), k) for k in range(3)]
+    names = [fr.run_folder_name(*r) for r in plan]
+    assert len(set(names)) == len(plan) == 86 and "ewc-lam0.01-seed0" in names
+    text = (ROOT / "README.md").read_text()
+    assert f"{len(plan)} runs a stream" in text and f"({len(plan)} runs in all" not in text
