@@ -30,9 +30,10 @@ def test_plan_seeds_and_controls(fr):
 
     assert {m for m, _ in rows} == set(available()), "every registered method is in the comparison"
     assert min(rows.values()) == 3
-    # seeds 0-2 of every row come before any seed 3
+    # seeds 0-2 of every row of the first part come before any seed 3; the tuned EWC (a part added later) last
     seeds = [seed for _, _, seed in fr.plan()]
-    assert seeds.index(3) == 3 * len(rows)
+    assert seeds.index(3) == 3 * len(fr.HEADLINE + fr.REST) == 63
+    assert rows[("ewc", ("lam=0.1",))] == 5 and rows[("ewc", ("lam=0.01",))] == 3
     names = [fr.run_folder_name(m, s, seed) for m, s, seed in fr.plan()]
     assert len(set(names)) == len(names)
     assert "er-budget.lr0.025-seed4" in names and "dual-sr-beta0.25-seed0" in names and "ewc-lam10-seed2" in names
