@@ -448,8 +448,9 @@ def paired_rows(results: list[dict]) -> list[dict]:
     return out
 
 
-def table_paired(results: list[dict]) -> str:
-    rows = paired_rows(results)
+def table_paired(results: list[dict], rows: list[dict] | None = None) -> str:
+    """The paired-difference table; ``rows`` are ``paired_rows(results)`` where the caller has them already."""
+    rows = paired_rows(results) if rows is None else rows
     if not rows:
         return "No method shares seeds with finetune or dual-sr here."
     lines = ["| Method | minus | Split | seeds | " + " | ".join(PAIRED_HEADS[k] for k in PAIRED_METRICS) + " |",
@@ -785,6 +786,7 @@ def write_report(results: list[dict], out: str | Path, failed: list[dict] | None
         name = "".join(c if c.isalnum() or c in "-_." else "_" for c in label.replace(" (", "_").rstrip(")"))
         heat.append(plot_heatmap(r, out / f"sr_matrix_{r['split']}_{name}.png"))
     n_seeds = sorted({len(v) for v in group(results).values()})
+    paired = paired_rows(results)  # once: the table and summary.json show the same tests
     md = [
         "# VLNCL report", "",
         *([f"**{len(failed)} run(s) of this sweep failed and are not in the tables:**", "",
@@ -813,7 +815,7 @@ def write_report(results: list[dict], out: str | Path, failed: list[dict] | None
         "A difference that is the same for every seed has no spread to test, and is marked neither way. Intransigence "
         "has no column: against the same seed's joint run, a difference of intransigence is minus the difference of "
         "LA.", "",
-        table_paired(results), "",
+        table_paired(results, paired), "",
         "## Plots", "",
         *[f"![{f.stem}]({f.name})" for f in curves + heat], "",
         "Machine-readable: `summary.csv`, `summary.json` (mean, std, n per method, split and metric).", "",
@@ -823,7 +825,7 @@ def write_report(results: list[dict], out: str | Path, failed: list[dict] | None
     rows = summary_rows(results)
     atomic_write_text(out / "summary.csv", _csv(rows))
     files = sorted({f.name for f in curves + heat} | {"report.md", "summary.csv", "summary.json"})
-    atomic_write_json(out / "summary.json", {"rows": rows, "paired": paired_rows(results),
+    atomic_write_json(out / "summary.json", {"rows": rows, "paired": paired,
                                               "runs": [r["_path"] for r in results], "failed": failed,
                                               "files": files})
     for name in before - set(files):  # a plot of the last report that this one has not (a row gone): not kept stale
