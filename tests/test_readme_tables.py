@@ -24,7 +24,7 @@ TABLES = [
     ("| method | ST | UT | LA | forgetting | ACC | test_unseen SR after (39.8 before) | wall per run (train + eval) |",
      "results/continual/default-v3-val_unseen-conditions",
      [("st", "{:+.2f}"), ("ut", "{:+.2f}"), ("la", "{:.2f}"), ("forgetting", "{:.2f}"), ("acc", "{:.2f}"),
-      ("test_unseen_after_sr", "{:.1f}")]),
+      ("test_unseen_after_sr", "{:.1f}"), ("wall", "{:.0f} s")]),
     ("| method | ST | UT | LA | forgetting | ACC | test_unseen SR after |",
      "results/continual/default-v3-val_unseen-houses",
      [("st", "{:+.2f}"), ("ut", "{:+.2f}"), ("la", "{:.2f}"), ("forgetting", "{:.2f}"), ("acc", "{:.2f}"),
@@ -48,9 +48,12 @@ def _table(header: str) -> list[list[str]]:
 
 @pytest.mark.parametrize("header, folder, columns", TABLES, ids=[t[1].rsplit("/", 1)[1] for t in TABLES])
 def test_the_readme_table_is_the_report_of_the_committed_runs(header, folder, columns):
-    stats = {}
-    for r in summary_rows(load_results([ROOT / folder])):
+    stats, walls = {}, {}
+    results = load_results([ROOT / folder])
+    for r in summary_rows(results):
         stats[(r["method"].split(" [")[0], r["metric"])] = r
+    for r in results:  # the wall time of a run: its training and its evaluation, from its results.json
+        walls.setdefault(r["method"], []).append(r["timing"]["train_s"] + r["timing"]["eval_s"])
     rows = _table(header)
     assert rows, header
     if header in (FINAL_HEADER, FINAL_CONDITIONS):  # the final runs' table shows every method made so far, each once
@@ -61,6 +64,9 @@ def test_the_readme_table_is_the_report_of_the_committed_runs(header, folder, co
         for (metric, form), cell in zip(columns, cells[1:]):
             if metric == "seeds":  # how many seeds the row's means are over
                 assert cell == str(stats[(method, "acc")]["n"]), (folder, method, cell)
+                continue
+            if metric == "wall":  # the mean over the row's runs
+                assert cell == form.format(sum(walls[method]) / len(walls[method])), (folder, method, cell)
                 continue
             s = stats[(method, metric)]
             if not s["n"]:  # a figure the method does not have (the offline joint run: no ST, UT, LA, forgetting)
