@@ -125,6 +125,15 @@ def _all_nan(f):
         f[k][...] = np.nan
 
 
+def _one_nan(p: Path) -> Path:
+    """The store at ``p`` with one NaN in its first dataset."""
+    import h5py
+
+    with h5py.File(p, "a") as f:
+        f[sorted(f.keys())[0]][0, 0] = float("nan")
+    return p
+
+
 def _nan_weight(st):
     k = next(k for k, v in st["model"].items() if v.is_floating_point())
     st["model"][k] = st["model"][k] * float("nan")
@@ -323,6 +332,9 @@ CASES = [
     ("build-scenes/mesh with NaN vertices",
      lambda c: (["build-scenes", "--from-mesh", str(mesh(c, NO_ROOM.replace("v 0 0 -0.1", "v nan 0 -0.1", 1))),
                  "--scene-id", "m", "--out", "s"], "m.obj")),
+    ("build-scenes/mesh a closed solid",  # a box's outward normals: its lid faces up, its floor down
+     lambda c: (["build-scenes", "--from-mesh", str(mesh(c, _box(0, 0, 0, 6, 5, 2.5, 0))), "--scene-id", "m",
+                 "--out", "s"], "upper half")),
     ("build-scenes/mesh not found",
      lambda c: (["build-scenes", "--from-mesh", "nosuch.obj", "--scene-id", "m", "--out", "s"], "nosuch.obj")),
     ("build-scenes/mesh not a mesh",
@@ -343,7 +355,11 @@ CASES = [
                 edit(c.episodes() / "R2R_train.json", lambda e: _set_field(e, [0, "instructions"], "go")) and "instructions")),
     ("dataset-stats/vocab not UTF-8",
      lambda c: (["dataset-stats", str(c.episodes())], not_utf8(c.episodes() / "vocab.txt") and "vocab.txt")),
-    ("dataset-stats/no such folder", lambda c: (["dataset-stats", "nosuch"], "nosuch")),
+    ("dataset-stats/no such folder", lambda c: (["dataset-stats", "nosuch"], "nosuch: not found")),
+    ("dataset-stats/path_id twice",
+     lambda c: (["dataset-stats", str(c.episodes())],
+                edit(c.episodes() / "R2R_train.json", lambda e: _set_field(e, [1, "path_id"], e[0]["path_id"]))
+                and "path_id appears twice")),
     ("train-base/path of numbers",
      lambda c: (["train-base", *c.agent_args(**{"--data": c.episodes()})],
                 edit(c.episodes() / "R2R_val_seen.json", lambda e: _set_field(e, [0, "path"], [1, 2])) and "path[0]")),
@@ -430,6 +446,12 @@ CASES = [
     ("merge-features/shapes differ",
      lambda c: (["merge-features", "--out", "m.h5", str(shard(c, "a.h5", 0, 2)), str(shard(c, "b.h5", 1, 2, dim_cut=100))],
                 "b.h5")),
+    ("merge-features/inputs overlap",  # two whole stores, not shards of one
+     lambda c: (["merge-features", "--out", "m.h5", str(c.copy(c.store, "a.h5")), str(c.copy(c.store, "b.h5"))],
+                "is also in")),
+    ("merge-features/input NaN",
+     lambda c: (["merge-features", "--out", "m.h5", str(shard(c, "a.h5", 0, 2)), str(_one_nan(shard(c, "b.h5", 1, 2)))],
+                "b.h5: dataset")),
     ("merge-features/not a store",
      lambda c: (["merge-features", "--out", "m.h5", str(h5(c.tmp / "a.h5", lambda f: f.create_dataset("x_y", (36, 4), "f4")))],
                 "a.h5")),
@@ -456,6 +478,12 @@ CASES = [
     ("evaluate/checkpoint weights of the wrong shape",
      lambda c: (["evaluate", "--checkpoint", str(checkpoint(c, "m.pt", _wrong_shape)), "--out", "e.json", *c.agent_args()],
                 "m.pt")),
+    ("evaluate/checkpoint a weight missing",
+     lambda c: (["evaluate", "--checkpoint", str(checkpoint(c, "m.pt", lambda s: s["model"].pop("word.weight"))),
+                 "--out", "e.json", *c.agent_args()], "missing word.weight")),
+    ("evaluate/checkpoint features record not an object",
+     lambda c: (["evaluate", "--checkpoint", str(checkpoint(c, "m.pt", lambda s: s.setdefault("extra", {}).update(features=5))),
+                 "--out", "e.json", *c.agent_args()], "extra.features")),
     ("evaluate/checkpoint without weights",
      lambda c: (["evaluate", "--checkpoint", str(checkpoint(c, "m.pt", lambda s: s.pop("model"))), "--out", "e.json",
                  *c.agent_args()], "m.pt")),
@@ -476,6 +504,8 @@ CASES = [
                  "--out", "e.json", *c.agent_args()], "max_actions")),
     ("train-base/resumed checkpoint truncated",
      lambda c: (["train-base", "--out", str(truncate(c.copy(c.base, "m.pt"))), *c.agent_args()], "m.pt")),
+    ("train-base/--out a file of text",
+     lambda c: (["train-base", "--out", str(garbage(c.tmp / "m.pt")), *c.agent_args()], "torch.save")),
     ("train-base/config.json beside it malformed",
      lambda c: (["train-base", "--out", str(c.copy(c.base, "model.pt")), *c.agent_args()],
                 garbage(c.tmp / "config.json").name)),
@@ -511,6 +541,13 @@ CASES = [
      lambda c: (["report", str(results(c, lambda r: r.update(domains=["tiny01", "tiny01"]))), "--out", "rep"], "twice")),
     ("report/seed negative",
      lambda c: (["report", str(results(c, lambda r: r.update(seed=-3))), "--out", "rep"], "'seed'")),
+    ("report/split unknown",  # a run of a split the report does not group by would vanish from its tables
+     lambda c: (["report", str(results(c, lambda r: r.update(split="nonsense"))), "--out", "rep"], "field 'split'")),
+    ("report/stream unknown",
+     lambda c: (["report", str(results(c, lambda r: r.update(stream="bogus"))), "--out", "rep"], "field 'stream'")),
+    ("report/conditions not names",
+     lambda c: (["report", str(results(c, lambda r: r.update(stream="conditions", conditions=[1, 2]))), "--out", "rep"],
+                "conditions[0]")),
     ("report/no results", lambda c: (["report", str((c.tmp / "empty").mkdir() or c.tmp / "empty"), "--out", "rep"], "results.json")),
     ("report/--out a file", lambda c: (["report", str(results(c)), "--out", str(garbage(c.tmp / "rep"))], "rep")),
     # ------------------------------------------------------------------ sources of view

@@ -55,6 +55,7 @@ BAD = [
     (["run-continual", "--method", "dual-sr", "--set", "beta=-0.5"], "beta"),
     (["run-continual", "--method", "dual-sr", "--set", "beta=true"], "beta"),
     (["run-continual", "--method", "ewc", "--set", "fisher_batches=2.5"], "fisher_batches"),
+    (["run-continual", "--method", "dual-sr", "--set", "buffer=bogus"], "buffer must be one of 'balanced', 'reservoir'"),
     (["run-continual", "--method", "er", "--set", "budget.lr=0"], "budget.lr=0: expected a number above 0"),
     (["run-continual", "--method", "er", "--set", "budget.lr=-0.1"], "budget.lr"),
     (["run-continual", "--method", "er", "--set", "budget.lr=fast"], "budget.lr"),

@@ -345,6 +345,10 @@ def cmd_train_base(a: argparse.Namespace) -> int:
     from .agent.trainer import read_log
 
     read_log(out.with_suffix(".jsonl"))  # a foreign log beside the checkpoint is refused before anything is written
+    if out.is_file():  # a checkpoint to resume: one that is not (a foreign file) fails before anything is built
+        from .agent.trainer import load_checkpoint
+
+        load_checkpoint(out)
     from .agent.launch import cpu_count, default_procs, run_ranks
 
     procs = a.procs or default_procs(device, a.preset, a.threads)
@@ -447,6 +451,7 @@ def _params_by_method(methods: list[str], params: dict) -> dict[str, dict]:
     several, each method gets the keys it has, and a key no chosen method has is an error.
     """
     from .continual import get_strategy
+    from .continual.base import check_choice
     from .values import check_setting
 
     classes = {m: get_strategy(m) for m in methods}
@@ -454,6 +459,7 @@ def _params_by_method(methods: list[str], params: dict) -> dict[str, dict]:
         for m, c in classes.items():
             if k in c.defaults:
                 check_setting(k, v, c.defaults[k], f"--set (method {m})")
+                check_choice(c, k, v, f"--set (method {m})")
     if len(methods) == 1:
         c = classes[methods[0]]
         unknown = sorted(set(params) - set(c.defaults))

@@ -124,6 +124,10 @@ def load_checkpoint(path: Path, mcfg: ModelConfig | None = None) -> dict:
     path = Path(path)
     if not path.is_file():
         raise VlnclError(f"{path}: checkpoint not found")
+    with open(path, "rb") as f:
+        head = f.read(4)
+    if not (head.startswith(b"PK\x03\x04") or head[:1] == b"\x80"):  # torch.save writes a zip (or, before 1.6, a pickle)
+        raise VlnclError(f"{path}: not a vlncl checkpoint (not a file torch.save wrote: it starts with {head!r})")
     try:
         state = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as e:  # unpickling errors come in many types
@@ -149,6 +153,8 @@ def load_checkpoint(path: Path, mcfg: ModelConfig | None = None) -> dict:
     if bad:
         raise VlnclError(f"{path}: weight {bad[0]!r} holds NaN or infinite values ({len(bad)} such tensors)")
     model_config(path, state)  # unknown fields or values of the wrong type fail here
+    _check_feature_record_shape(path, state.get("extra", {}).get("features"))
+    _check_weights_fit(path, state)  # here, not after the inputs are built: a wrong checkpoint costs nothing
     if mcfg is not None:
         # A field the checkpoint predates takes its default (new fields default to the old behaviour).
         defaults = asdict(ModelConfig(vocab_size=mcfg.vocab_size))
@@ -163,6 +169,35 @@ def load_checkpoint(path: Path, mcfg: ModelConfig | None = None) -> dict:
                         "grew with generator 4's kinds of objects: a run begun before that cannot be resumed")
             raise VlnclError(f"{path}: made with another model config ({'; '.join(diff)}){hint}")
     return state
+
+
+def _check_feature_record_shape(path, rec) -> None:
+    """The checkpoint's record of its features (``extra.features``): absent, or settings of plain values."""
+    if rec is None:
+        return
+    if not isinstance(rec, dict):
+        raise VlnclError(f"{path}: field 'extra.features' is {type(rec).__name__}, expected the record of the "
+                         "features it was trained on (an object of settings)")
+    for k, v in rec.items():
+        if not isinstance(v, (str, int, float, bool)) and v is not None:
+            raise VlnclError(f"{path}: field 'extra.features.{k}' is {type(v).__name__}, expected a string or a number")
+
+
+def _check_weights_fit(path, state: dict) -> None:
+    """Every weight of the model that ``model_config`` describes is in the checkpoint with its shape, and no other
+    (the model is built to read its shapes: a fraction of a second, where the meta device's first use takes 14 s)."""
+    want = Navigator(model_config(path, state)).state_dict()
+    have = state["model"]
+    missing = [k for k in want if k not in have]
+    extra = [k for k in have if k not in want]
+    wrong = [k for k in want if k in have and tuple(have[k].shape) != tuple(want[k].shape)]
+    if missing or extra or wrong:
+        what = (f"size mismatch for {wrong[0]}: the checkpoint has {tuple(have[wrong[0]].shape)}, the model "
+                f"{tuple(want[wrong[0]].shape)}" if wrong else
+                f"missing {', '.join(missing[:3])}" if missing else f"unexpected {', '.join(extra[:3])}")
+        n = len(missing) + len(extra) + len(wrong)
+        raise VlnclError(f"{path}: its weights do not fit the model its model_config describes ({what}"
+                         f"{f'; {n} such weights' if n > 1 else ''})")
 
 
 def model_config(path, state: dict) -> ModelConfig:

@@ -81,6 +81,13 @@ def apply_budget(cfg: "ContinualConfig", changes: dict, where: str = "--set") ->
     return replace(cfg, **out), out
 
 
+def check_choice(cls, k: str, v, where: str) -> None:
+    """A named value of a strategy's parameter (``cls.choices``) is one of its names."""
+    names = getattr(cls, "choices", {}).get(k)
+    if names is not None and v not in names:
+        raise VlnclError(f"{where}: {k} must be one of {', '.join(map(repr, names))}, got {v!r}")
+
+
 def variant_tag(params: dict, defaults: dict, budget: dict) -> str:
     """The run-folder tag of a run whose parameters or budget differ from the defaults ('' when none does).
 
@@ -198,6 +205,7 @@ class Strategy:
     name = ""
     defaults: dict = {}
     fixed: dict = {}  # defaults an ablation pins (not overridable)
+    choices: dict = {}  # a parameter whose values are names: the names it takes
     uses_memory = False
     offline = False  # trains on every domain at once (joint): its matrix rows are not a sequence of domains
     # Bumped when a strategy's algorithm changes, so that a run folder of the old algorithm is not taken for a
@@ -219,7 +227,10 @@ class Strategy:
 
         self.p = {**self.defaults, **{k: check_setting(k, v, self.defaults[k], f"strategy {self.name!r}: --set")
                                       for k, v in (params or {}).items()}}
+        for k, v in self.p.items():
+            check_choice(type(self), k, v, f"strategy {self.name!r}")
 
+    # ------------------------------------------------------------------ hooks
     # ------------------------------------------------------------------ hooks
     def before_domain(self, j: int, rng: np.random.Generator) -> None:
         pass

@@ -73,6 +73,7 @@ def check_results(r, f) -> dict:
         "metrics": {**{k: score for k in ("st", "ut", "bwt", "fwt", "forgetting", "acc")}, "max_min": Map(score)},
         "test_unseen": {"before": Opt(Map(score)), "after": Opt(Map(score))},
         "fingerprint?": Opt(dict), "config?": Opt(dict), "budget?": Opt(Map(NUMBER)), "offline?": bool,
+        "stream?": Opt(str), "conditions?": Opt([str]),
     }
     missing = [k for k in REQUIRED if not isinstance(r, dict) or k not in r]
     if missing:
@@ -80,6 +81,12 @@ def check_results(r, f) -> dict:
     check_id(r["split"], "split (field 'split')", str(f))  # it becomes part of plot file names
     check_id(r["method"], "method (field 'method')", str(f))  # and of heatmap names
     check_shape(r, shape, str(f))
+    from .streams import STREAMS
+
+    if r["split"] not in SPLITS:  # the report groups by split: a run of another would vanish from its tables
+        raise VlnclError(f"{f}: field 'split': expected one of {', '.join(SPLITS)}, got {r['split']!r}")
+    if r.get("stream") is not None and r["stream"] not in STREAMS:
+        raise VlnclError(f"{f}: field 'stream': expected one of {', '.join(STREAMS)}, got {r['stream']!r}")
     T = len(r["domains"])
     if len(set(r["domains"])) != T:
         raise VlnclError(f"{f}: field 'domains': a domain is listed twice")

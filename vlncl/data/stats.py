@@ -16,6 +16,9 @@ from .tokenizer import Tokenizer, split_words
 
 def dataset_stats(data_dir: str | Path) -> dict:
     data_dir = Path(data_dir)
+    if not data_dir.is_dir():
+        raise VlnclError(f"{data_dir}: {'not a folder' if data_dir.exists() else 'not found'}; expected a data folder "
+                         "made by 'vlncl make-episodes' (R2R_<split>.json and vocab.txt)")
     tok = Tokenizer.load(data_dir / "vocab.txt")
     out = {"vocab_size": len(tok), "splits": {}}
     for sp in SPLITS:
@@ -23,10 +26,15 @@ def dataset_stats(data_dir: str | Path) -> dict:
         if not p.is_file():
             raise VlnclError(f"{p}: missing (is {data_dir} made by 'vlncl make-episodes'?)")
         eps = read_json(p, "episode file", [{**EPISODE_SHAPE, "distance": NUMBER}])
+        seen: dict = {}
         for k, e in enumerate(eps):
             if e["distance"] < 0:
                 raise VlnclError(f"{p}: episode path_id={e['path_id']}: field 'distance' is {e['distance']}, "
                                  "expected metres (at least 0)")
+            if str(e["path_id"]) in seen:  # as load_episodes refuses it: instr_id = path_id_k names one instruction
+                raise VlnclError(f"{p}: episode path_id={e['path_id']}: path_id appears twice (also episode "
+                                 f"{seen[str(e['path_id'])]})")
+            seen[str(e["path_id"])] = k
         words = [split_words(t) for e in eps for t in e["instructions"]]
         n_words = [len(t.split()) for e in eps for t in e["instructions"]]
         unk = sum(w not in tok.index for ws in words for w in ws)
@@ -113,6 +121,8 @@ def draw_histograms(stats: dict, out: str | Path, compare: dict | None = None) -
 
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.6))
     for sp, s in stats["splits"].items():
+        if not s["episodes"]:  # an empty split has no distribution to draw (its row of the table says 0)
+            continue
         axes[0].hist(s["_lengths"], bins=range(0, 50, 2), histtype="step", label=sp, density=True)
         axes[1].hist(s["_edges"], bins=np.arange(0.5, 9.5), histtype="step", label=sp, density=True)
         axes[2].hist(s["_metres"], bins=range(0, 24), histtype="step", label=sp, density=True)

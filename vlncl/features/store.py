@@ -361,6 +361,7 @@ def merge_stores(out: str | Path, inputs: list[str | Path]) -> Path:
         raise VlnclError("merge-features: an input store is named twice")
     settings = read_settings(inputs[0])
     keys: list[str] = []
+    owner: dict[str, Path] = {}
     shards: dict[str, Path] = {}
     for p in inputs:
         s = read_settings(p)
@@ -379,6 +380,12 @@ def merge_stores(out: str | Path, inputs: list[str | Path]) -> Path:
                 check_dataset(p, k, f[k], int(s["encoder_dim"]))
                 if str(f[k].dtype) != str(s["dtype"]):
                     raise VlnclError(f"{p}: dataset {k!r} is {f[k].dtype}, but the store says {s['dtype']}")
+                if k in owner:  # shards are disjoint: a viewpoint in two inputs means they are not shards of one set
+                    raise VlnclError(f"{p}: viewpoint {k!r} is also in {owner[k]}; merge-features merges disjoint "
+                                     "shards (render-features --shard I/N), not stores that overlap")
+                owner[k] = p
+                if not np.isfinite(f[k][()]).all():  # copied into the merged store, it would poison every run
+                    raise VlnclError(f"{p}: dataset {k!r} holds NaN or infinite values; render it again")
             keys += list(f.keys())
     if shards:
         ns = {int(str(t).split("/")[1]) for t in shards}

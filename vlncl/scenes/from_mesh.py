@@ -75,6 +75,10 @@ def find_floor(mesh, source: str) -> tuple[float, np.ndarray]:
         raise VlnclError(f"{source}: no walkable floor found (less than {MIN_FLOOR_AREA} m^2 of upward-facing surface)")
     zmin, zmax = float(mesh.bounds[0, 2]), float(mesh.bounds[1, 2])
     low = up & (zc <= zmin + 0.5 * (zmax - zmin) + LEVEL_BIN)
+    if not low.any():  # a closed solid (a box's lid faces up, its floor faces down) or a mesh upside down
+        raise VlnclError(f"{source}: no walkable floor found: every upward-facing surface is in the upper half of the "
+                         "mesh; a room's floor faces up into the room (is the mesh a closed solid with its normals "
+                         "outward, or is its up axis another than --up says?)")
     bins = np.floor((zc[low] - zmin) / LEVEL_BIN).astype(int)
     weight = np.bincount(bins, weights=areas[low])
     best = int(np.argmax(weight))

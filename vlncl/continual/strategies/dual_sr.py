@@ -41,7 +41,6 @@ from __future__ import annotations
 
 import torch
 
-from ...errors import VlnclError
 from ..base import LearnedRates, Strategy, register
 from ..buffer import DomainBuffer, ReservoirBuffer
 
@@ -53,12 +52,11 @@ from ..buffer import DomainBuffer, ReservoirBuffer
 class DualSR(Strategy):
     version = 2
     defaults = {"beta": 0.5, "meta_lr": 0.02, "outer": True, "learn_alpha": True, "buffer": "balanced"}
+    choices = {"buffer": ("balanced", "reservoir")}
     uses_memory = True
 
     def __init__(self, ctx, params=None):
         super().__init__(ctx, params)
-        if self.p["buffer"] not in ("balanced", "reservoir"):
-            raise VlnclError(f"strategy {self.name!r}: buffer must be 'balanced' or 'reservoir', got {self.p['buffer']!r}")
         self.buffer = DomainBuffer(self.cfg.memory_size) if self.p["buffer"] == "balanced" else ReservoirBuffer(self.cfg.memory_size)
         self.rates = LearnedRates(self.cfg.lr, self.p["meta_lr"])
         self.rates.setup(ctx.params)
