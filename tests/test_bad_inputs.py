@@ -541,6 +541,8 @@ CASES = [
      lambda c: (["report", str(results(c, lambda r: r.update(domains=["tiny01", "tiny01"]))), "--out", "rep"], "twice")),
     ("report/seed negative",
      lambda c: (["report", str(results(c, lambda r: r.update(seed=-3))), "--out", "rep"], "'seed'")),
+    ("report/from a newer vlncl",
+     lambda c: (["report", str(results(c, lambda r: r.update(schema_version=99))), "--out", "rep"], "newer vlncl")),
     ("report/split unknown",  # a run of a split the report does not group by would vanish from its tables
      lambda c: (["report", str(results(c, lambda r: r.update(split="nonsense"))), "--out", "rep"], "field 'split'")),
     ("report/stream unknown",

@@ -150,6 +150,10 @@ def cmd_build_scenes(a: argparse.Namespace) -> int:
         d = build_from_mesh(a.from_mesh, a.scene_id, out, up=a.up, scale=a.scale, seed=a.seed or 0)
         print(f"wrote {d}")
         return 0
+    given = [f for f, v, default in (("--scene-id", a.scene_id, None), ("--up", a.up, "z"), ("--scale", a.scale, 1.0))
+             if v != default]
+    if given:  # they shape a mesh's scene; a procedural set would silently ignore them
+        raise VlnclError(f"{', '.join(given)}: only with --from-mesh (a procedural set is built as its version says)")
     name = a.set or "default"
     get_set(name)  # fail early on an unknown name
     out = check_out_dir(a.out) if a.out else default_scene_dir(a.workdir, name, a.seed)
@@ -432,6 +436,10 @@ def _parse_sets(pairs: list[str]) -> dict:
         if "=" not in p:
             raise VlnclError(f"--set {p!r}: expected key=value, e.g. --set beta=0.3")
         k, v = p.split("=", 1)
+        if not k.strip():
+            raise VlnclError(f"--set {p!r}: expected key=value with a key, e.g. --set beta=0.3")
+        if k.strip() in out:  # two values for one key: neither silently wins
+            raise VlnclError(f"--set {k.strip()}: given twice; give each setting once")
         try:
             val = json.loads(v, parse_constant=lambda c: float(c))  # NaN and Infinity parse, to be refused below
         except json.JSONDecodeError:

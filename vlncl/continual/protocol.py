@@ -78,6 +78,10 @@ def check_results(r, f) -> dict:
     missing = [k for k in REQUIRED if not isinstance(r, dict) or k not in r]
     if missing:
         raise VlnclError(f"{f}: not a run-continual results file (missing {', '.join(missing)})")
+    v = r.get("schema_version", 1)
+    if isinstance(v, int) and not isinstance(v, bool) and v > SCHEMA_VERSION:
+        raise VlnclError(f"{f}: field 'schema_version' is {v}: made by a newer vlncl (this one reads version "
+                         f"{SCHEMA_VERSION}); update vlncl")
     check_id(r["split"], "split (field 'split')", str(f))  # it becomes part of plot file names
     check_id(r["method"], "method (field 'method')", str(f))  # and of heatmap names
     check_shape(r, shape, str(f))
