@@ -836,7 +836,8 @@ def build_parser() -> argparse.ArgumentParser:
     rc.add_argument("--methods", help="comma-separated strategies, or 'all' (overrides --method)")
     rc.add_argument("--seeds", type=count(1, 1000), default=1, help="how many seeds, from --seed up (default: 1)")
     rc.add_argument("--seed", type=count(0), default=0, help="first seed: domain order, batches, memories")
-    rc.add_argument("--out", help="run folder (default: WORKDIR/runs/cl-<preset>-<split>-<method>-seed<N>)")
+    rc.add_argument("--out", help="run folder (default: WORKDIR/runs/cl-<preset>-<split>[-<stream>]-<method>[-<changed "
+                    "--set values>]-seed<N> for one run; cl-<preset>-<split>[-<stream>] for a sweep of several)")
     rc.add_argument("--base", help="base checkpoint (default: WORKDIR/runs/base-<preset>-seed0/model.pt, trained if missing)")
     rc.add_argument("--iterations", type=count(1), help="iterations per domain (default: the preset's)")
     rc.add_argument("--eval-paths", type=count(0), help="held-out paths scored per domain after each domain "
