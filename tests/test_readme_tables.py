@@ -97,6 +97,24 @@ def test_the_readme_paired_differences_are_the_reports(folder):
     assert table in (ROOT / "README.md").read_text(), "the README does not show the paired differences of the runs"
 
 
+@pytest.mark.parametrize("folder", FINAL_FOLDERS, ids=lambda f: f.rsplit("-", 1)[1])
+def test_dual_sr_at_beta_one_is_its_inner_loop_to_the_last_digit(folder):
+    """The README's check of the code: Dual-SR at beta 1.0 takes the inner loop's weights as they are, so each of
+    its committed runs has the scores of dual-sr-no-outer's run of the same seed, exactly (on the conditions stream
+    too, where every view is rendered live)."""
+    import json
+
+    folder = ROOT / folder
+    runs = sorted(folder.glob("dual-sr-beta1-seed*/results.json"))
+    assert len(runs) >= 3, folder
+    for f in runs:
+        a = json.loads(f.read_text())
+        b = json.loads((folder / f.parent.name.replace("dual-sr-beta1", "dual-sr-no-outer") / "results.json").read_text())
+        assert a["fingerprint"]["params"]["beta"] == 1.0 and b["fingerprint"]["params"]["outer"] is False
+        for k in ("domains", "metrics", "sr_matrix", "osr_matrix", "test_unseen"):
+            assert a[k] == b[k], (f, k)
+
+
 # The base agent's tables of the current benchmark: what vlncl.report.base_agent_table prints from the committed
 # evaluations (bench/base_agent_eval.py), verbatim.
 BASE_AGENT = ["results/base-agent/default-v5-e5.json", "results/base-agent/default-v6-e5.json",
