@@ -8,7 +8,9 @@ Each run is one ``vlncl run-continual --method M --seed S [--set ...] --threads 
 RUN is ``WORKDIR/runs/final-<benchmark>-<split>-<stream>/<method>[-<settings>]-seed<S>`` (the folder name a
 sweep gives it), ``--parallel`` of them at a time. Every run starts from the same base agent,
 ``WORKDIR/runs/base-default-seed0/model.pt``, trained with ``vlncl train-base --procs 1 --threads 1`` (one torch
-thread: the setting that rebuilds the same checkpoint on another machine). A finished run is skipped and a
+thread: it rebuilt the same checkpoint in two sessions, but on the new machine of a later session the same
+command gave another model), and the script refuses a base agent other than the one the committed runs started from
+(``check_base``). A finished run is skipped and a
 killed one resumes, so the script can be stopped (``--stop-after``: start no run after MIN minutes) and started
 again in a later session. After each run its ``results.json`` is copied (write, then rename) to
 ``results/continual/<benchmark>-<split>-<stream>/<run>/results.json``; a committed file that differs from the
@@ -24,6 +26,7 @@ from __future__ import annotations
 
 import argparse
 import filecmp
+import json
 import os
 import subprocess
 import sys
@@ -83,6 +86,31 @@ def command(method: str, sets: tuple, seed: int, out: Path, work: Path, base: Pa
     for s in sets:
         cmd += ["--set", s]
     return cmd + STREAM_ARGS[stream]
+
+
+def check_base(base: Path, dest: Path) -> None:
+    """Refuse a base agent other than the one the committed runs of this stream started from: its remaining runs
+    would not be seeds of one experiment (``vlncl report`` refuses to mix them). A base agent trained again from
+    the same inputs and seed can be another model: floating-point sums in another order (on a new machine of a
+    later session the same command gave another checkpoint; README, "Results on the current benchmark")."""
+    from vlncl.continual.protocol import _sha256
+
+    made = {}
+    for f in sorted(dest.glob("*/results.json")):
+        try:
+            sha = json.loads(f.read_text())["fingerprint"]["base_checkpoint_sha256"]
+        except (OSError, ValueError, KeyError, TypeError) as e:
+            raise SystemExit(f"{f}: no fingerprint.base_checkpoint_sha256 ({e}); is it a run-continual results.json?")
+        made.setdefault(sha, []).append(f.parent.name)
+    if not made:
+        return
+    have = _sha256(base)
+    if set(made) != {have}:
+        other = ", ".join(f"{sha[:12]} ({len(runs)} run{'s' * (len(runs) != 1)}, e.g. {runs[0]})" for sha, runs in made.items() if sha != have)
+        raise SystemExit(f"{base}: sha256 {have[:12]}, but the committed runs under {dest} started from {other}. "
+                         "The rest of the plan must start from that same checkpoint; this one is another model "
+                         "(retrained on another machine, the same command can give another checkpoint). Put that "
+                         f"checkpoint at {base}, or move {dest} aside to make the whole stream again from this one.")
 
 
 def collect(run: Path, dest: Path) -> str:
@@ -173,6 +201,8 @@ def main() -> int:
     if not base.is_file() and not a.dry_run:
         raise SystemExit(f"{base}: missing; train it first: vlncl train-base --preset default --workdir {work} "
                          "--seed 0 --procs 1 --threads 1")
+    if base.is_file():
+        check_base(base, dest)
     only = {n.strip() for n in a.only.split(",") if n.strip()}
     todo = [(m, s, seed, sweep / run_folder_name(m, s, seed)) for m, s, seed in plan()]
     if only:

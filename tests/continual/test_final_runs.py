@@ -68,3 +68,24 @@ def test_commands_parse_as_run_continual(fr, tmp_path, stream):
         assert list(a.set or []) == list(s)
         if stream == "conditions":  # rendered in the loop, scored on 40 held-out paths per domain
             assert a.observations == "live" and a.eval_paths == 40
+
+
+def test_the_driver_refuses_a_base_agent_other_than_the_committed_runs(fr, tmp_path):
+    """The rest of a stream's plan starts from the checkpoint its committed runs started from, or not at all."""
+    from vlncl.continual.protocol import _sha256
+
+    base, dest = tmp_path / "model.pt", tmp_path / "results"
+    base.write_bytes(b"a checkpoint")
+    fr.check_base(base, dest)  # nothing committed yet: any base agent starts the stream
+    (dest / "er-seed0").mkdir(parents=True)
+    (dest / "er-seed0" / "results.json").write_text(json.dumps({"fingerprint": {"base_checkpoint_sha256": _sha256(base)}}))
+    fr.check_base(base, dest)
+    base.write_bytes(b"the same command, trained again elsewhere")
+    with pytest.raises(SystemExit) as e:
+        fr.check_base(base, dest)
+    msg = str(e.value)
+    assert str(base) in msg and _sha256(base)[:12] in msg and "er-seed0" in msg and "(1 run, e.g. er-seed0)" in msg
+    (dest / "bad-seed0").mkdir()
+    (dest / "bad-seed0" / "results.json").write_text("{}")
+    with pytest.raises(SystemExit, match="bad-seed0.*base_checkpoint_sha256"):
+        fr.check_base(base, dest)
