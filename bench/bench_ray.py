@@ -177,10 +177,11 @@ def main() -> None:
         walls["processes-by-hand"] = _by_hand([[*common, "--threads", "1", "--seed", str(s), "--out",
                                                  str(tmp / "by-hand" / f"{a.method}-seed{s}")] for s in range(a.runs)])
         print(f"processes-by-hand: {a.runs} runs in {walls['processes-by-hand']:.1f} s", flush=True)
-        same = all(
-            {k: v for k, v in json.loads((tmp / "ray" / f"{a.method}-seed{s}" / "results.json").read_text()).items() if k != "timing"}
-            == {k: v for k, v in json.loads((tmp / "local-1-thread" / f"{a.method}-seed{s}" / "results.json").read_text()).items()
-                if k != "timing"} for s in range(a.runs))
+        def summary(arm: str, seed: int) -> dict:
+            run = tmp / arm / f"{a.method}-seed{seed}" if a.runs > 1 else tmp / arm  # --seeds 1 is one run folder
+            return {k: v for k, v in json.loads((run / "results.json").read_text()).items() if k != "timing"}
+
+        same = all(summary("ray", s) == summary("local-1-thread", s) for s in range(a.runs))
         overhead = ray_overhead()
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
