@@ -6,10 +6,12 @@ command, resumable across sessions, and its summary committed under ``results/``
 
 Each run is one ``vlncl run-continual --method M --seed S [--set ...] --threads 1 --out RUN`` command, where
 RUN is ``WORKDIR/runs/final-<benchmark>-<split>-<stream>/<method>[-<settings>]-seed<S>`` (the folder name a
-sweep gives it), ``--parallel`` of them at a time. Every run starts from the same base agent,
+sweep gives it), ``--parallel`` of them at a time; a run already committed under ``results/`` is not made again.
+Every run starts from the same base agent,
 ``WORKDIR/runs/base-default-seed0/model.pt``, trained with ``vlncl train-base --procs 1 --threads 1`` (one torch
-thread: it rebuilt the same checkpoint in two sessions, but on the new machine of a later session the same
-command gave another model), and the script refuses a base agent other than the one the committed runs started from
+thread: it rebuilt the same checkpoint in two sessions; on the AVX-512 machine of a later session it gave
+another model, and rebuilt the same one only with ``ATEN_CPU_CAPABILITY=avx2 MKL_ENABLE_INSTRUCTIONS=AVX2
+ONEDNN_MAX_CPU_ISA=AVX2``, the caps this script sets for its runs), and the script refuses a base agent other than the one the committed runs started from
 (``check_base``). A finished run is skipped and a
 killed one resumes, so the script can be stopped (``--stop-after``: start no run after MIN minutes) and started
 again in a later session. After each run its ``results.json`` is copied (write, then rename) to
@@ -110,7 +112,8 @@ def check_base(base: Path, dest: Path) -> None:
         raise SystemExit(f"{base}: sha256 {have[:12]}, but the committed runs under {dest} started from {other}. "
                          "The rest of the plan must start from that same checkpoint; this one is another model "
                          "(retrained on another machine, the same command can give another checkpoint). Put that "
-                         f"checkpoint at {base}, or move {dest} aside to make the whole stream again from this one.")
+                         f"checkpoint at {base} (train-base rebuilds it with ATEN_CPU_CAPABILITY=avx2 MKL_ENABLE_INSTRUCTIONS=AVX2 "
+                         f"ONEDNN_MAX_CPU_ISA=AVX2 set; README), or move {dest} aside to make the whole stream again.")
 
 
 def collect(run: Path, dest: Path) -> str:
@@ -213,7 +216,8 @@ def main() -> int:
     for _, _, _, run in todo:  # what earlier sessions finished
         if (run / "results.json").is_file():
             collect(run, dest)
-    todo = [r for r in todo if not (r[3] / "results.json").is_file()]
+    # a run whose results.json is committed is made, even if this machine's work folder never held it
+    todo = [r for r in todo if not (r[3] / "results.json").is_file() and not (dest / r[3].name / "results.json").is_file()]
     print(f"{tag}: {len(plan())} runs in the plan, {len(todo)} still to make", flush=True)
     if a.dry_run:
         for m, s, seed, run in todo:
@@ -223,7 +227,11 @@ def main() -> int:
     # One torch thread and one llvmpipe raster thread a run. OSMesa starts a raster thread per core: a render-features
     # worker beside a 1-thread train-base slowed it from about 2.0 to 3.9 s an iteration here. The pixels do not
     # depend on the count (a night panorama of house00, LP_NUM_THREADS=1 against unset: the same PNG bytes).
-    env = {**os.environ, "OMP_NUM_THREADS": "1", "LP_NUM_THREADS": "1", "MUJOCO_GL": os.environ.get("MUJOCO_GL", "osmesa")}
+    # torch, MKL and oneDNN at the AVX2 level, as on the machine that made the committed runs: with these caps an
+    # AVX-512 machine rebuilt their base agent byte for byte and made a committed run again to the last digit.
+    isa = {"ATEN_CPU_CAPABILITY": "avx2", "MKL_ENABLE_INSTRUCTIONS": "AVX2", "ONEDNN_MAX_CPU_ISA": "AVX2"}
+    env = {**os.environ, **isa, "OMP_NUM_THREADS": "1", "LP_NUM_THREADS": "1",
+           "MUJOCO_GL": os.environ.get("MUJOCO_GL", "osmesa")}
     while (todo and not a.collect_only) or running:
         late = a.stop_after and time.perf_counter() - t0 > a.stop_after * 60
         while todo and not late and not a.collect_only and len(running) < a.parallel:
