@@ -11,8 +11,8 @@ Every run starts from the same base agent,
 ``WORKDIR/runs/base-default-seed0/model.pt``, trained with ``vlncl train-base --procs 1 --threads 1`` (one torch
 thread: it rebuilt the same checkpoint in two sessions; on the AVX-512 machine of a later session it gave
 another model, and rebuilt the same one only with ``ATEN_CPU_CAPABILITY=avx2 MKL_ENABLE_INSTRUCTIONS=AVX2
-ONEDNN_MAX_CPU_ISA=AVX2``, the caps this script sets for its runs), and the script refuses a base agent other than the one the committed runs started from
-(``check_base``). A finished run is skipped and a
+ONEDNN_MAX_CPU_ISA=AVX2``, ``ISA_CAPS``, which this script sets for its runs), and the script refuses a base
+agent other than the one the committed runs started from (``check_base``). A finished run is skipped and a
 killed one resumes, so the script can be stopped (``--stop-after``: start no run after MIN minutes) and started
 again in a later session. After each run its ``results.json`` is copied (write, then rename) to
 ``results/continual/<benchmark>-<split>-<stream>/<run>/results.json``; a committed file that differs from the
@@ -61,6 +61,10 @@ TUNED = [(("ewc", ("lam=0.1",)), (3, 4)), (("ewc", ("lam=0.01",)), (0, 1, 2))]
 # its condition when a run first needs it and kept in that condition's store (each run writes its own part files,
 # so parallel runs share them safely). That renders the val_unseen houses' viewpoints only: 8 stores of the whole
 # set, which render-features would make, cost about 8 times as much.
+# torch, MKL and oneDNN at the AVX2 level, as on the machine that made the committed runs: with these caps an
+# AVX-512 machine rebuilt their base agent byte for byte and made a committed run again to the last digit.
+ISA_CAPS = {"ATEN_CPU_CAPABILITY": "avx2", "MKL_ENABLE_INSTRUCTIONS": "AVX2", "ONEDNN_MAX_CPU_ISA": "AVX2"}
+TRAIN_BASE = " ".join(f"{k}={v}" for k, v in ISA_CAPS.items()) + " vlncl train-base --preset default --seed 0 --procs 1 --threads 1"
 STREAM_ARGS = {"houses": [], "conditions": ["--stream", "conditions", "--eval-paths", "40", "--observations", "live"]}
 
 
@@ -108,12 +112,13 @@ def check_base(base: Path, dest: Path) -> None:
         return
     have = _sha256(base)
     if set(made) != {have}:
-        other = ", ".join(f"{sha[:12]} ({len(runs)} run{'s' * (len(runs) != 1)}, e.g. {runs[0]})" for sha, runs in made.items() if sha != have)
+        other = ", ".join(f"{sha[:12]} ({len(runs)} run{'s' * (len(runs) != 1)}, e.g. {runs[0]})"
+                          for sha, runs in made.items() if sha != have)
         raise SystemExit(f"{base}: sha256 {have[:12]}, but the committed runs under {dest} started from {other}. "
                          "The rest of the plan must start from that same checkpoint; this one is another model "
                          "(retrained on another machine, the same command can give another checkpoint). Put that "
-                         f"checkpoint at {base} (train-base rebuilds it with ATEN_CPU_CAPABILITY=avx2 MKL_ENABLE_INSTRUCTIONS=AVX2 "
-                         f"ONEDNN_MAX_CPU_ISA=AVX2 set; README), or move {dest} aside to make the whole stream again.")
+                         f"checkpoint at {base} (rebuilt by: {TRAIN_BASE}; README), or move {dest} aside to make the "
+                         "whole stream again.")
 
 
 def collect(run: Path, dest: Path) -> str:
@@ -202,8 +207,7 @@ def main() -> int:
     sweep, dest = work / "runs" / f"final-{tag}", ROOT / "results" / "continual" / tag
     base = work / "runs" / "base-default-seed0" / "model.pt"
     if not base.is_file() and not a.dry_run:
-        raise SystemExit(f"{base}: missing; train it first: vlncl train-base --preset default --workdir {work} "
-                         "--seed 0 --procs 1 --threads 1")
+        raise SystemExit(f"{base}: missing; train it first: {TRAIN_BASE} --workdir {work}")
     if base.is_file():
         check_base(base, dest)
     only = {n.strip() for n in a.only.split(",") if n.strip()}
@@ -216,8 +220,8 @@ def main() -> int:
     for _, _, _, run in todo:  # what earlier sessions finished
         if (run / "results.json").is_file():
             collect(run, dest)
-    # a run whose results.json is committed is made, even if this machine's work folder never held it
-    todo = [r for r in todo if not (r[3] / "results.json").is_file() and not (dest / r[3].name / "results.json").is_file()]
+    # a run whose results.json is committed is not made again, even if this machine's work folder never held it
+    todo = [r for r in todo if not any((d / "results.json").is_file() for d in (r[3], dest / r[3].name))]
     print(f"{tag}: {len(plan())} runs in the plan, {len(todo)} still to make", flush=True)
     if a.dry_run:
         for m, s, seed, run in todo:
@@ -227,10 +231,7 @@ def main() -> int:
     # One torch thread and one llvmpipe raster thread a run. OSMesa starts a raster thread per core: a render-features
     # worker beside a 1-thread train-base slowed it from about 2.0 to 3.9 s an iteration here. The pixels do not
     # depend on the count (a night panorama of house00, LP_NUM_THREADS=1 against unset: the same PNG bytes).
-    # torch, MKL and oneDNN at the AVX2 level, as on the machine that made the committed runs: with these caps an
-    # AVX-512 machine rebuilt their base agent byte for byte and made a committed run again to the last digit.
-    isa = {"ATEN_CPU_CAPABILITY": "avx2", "MKL_ENABLE_INSTRUCTIONS": "AVX2", "ONEDNN_MAX_CPU_ISA": "AVX2"}
-    env = {**os.environ, **isa, "OMP_NUM_THREADS": "1", "LP_NUM_THREADS": "1",
+    env = {**os.environ, **ISA_CAPS, "OMP_NUM_THREADS": "1", "LP_NUM_THREADS": "1",
            "MUJOCO_GL": os.environ.get("MUJOCO_GL", "osmesa")}
     while (todo and not a.collect_only) or running:
         late = a.stop_after and time.perf_counter() - t0 > a.stop_after * 60
