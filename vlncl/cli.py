@@ -798,7 +798,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     t = sub.add_parser("train-base", help="train the structured-transformer base agent",
                        description="Train the base agent (IL + RL + HT + T). With no arguments it builds whatever is "
-                                   "missing for the preset (scenes, features, episodes) under --workdir first.")
+                                   "missing for the preset (scenes, features, episodes) under --workdir first. "
+                                   "One process of one thread (--procs 1 --threads 1) gives the same checkpoint, byte "
+                                   "for byte, each time on one machine; on another CPU it can differ (another order of "
+                                   "floating-point sums). To rebuild a checkpoint across CPUs, cap torch, MKL and oneDNN "
+                                   "at one instruction set: ATEN_CPU_CAPABILITY=avx2 MKL_ENABLE_INSTRUCTIONS=AVX2 "
+                                   "ONEDNN_MAX_CPU_ISA=AVX2 (how the final runs' base agent was rebuilt; README).")
     _add_agent_inputs(t)
     t.add_argument("--out", help="checkpoint (default: WORKDIR/runs/base-<preset>-seed<N>/model.pt); resumes if it exists")
     t.add_argument("--iterations", type=count(1), help="optimiser steps (default: the preset's)")
