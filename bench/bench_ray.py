@@ -16,7 +16,9 @@ episode folder whose val_unseen keeps the first ``--domains`` house(s), so each 
   processes by this script, as many at a time as there are CPUs.
 
 A warm-up run first fills the base agent's score cache, so that every arm meets it warm. The figures are
-wall times of the whole command, the throughput ratios (runs per second, ray over each local arm), and
+wall times of the whole command, the throughput ratios (runs per second, ray over each local arm), each
+arm's mean training-plus-evaluation seconds a run (from the runs' own ``timing``: what the runs cost inside
+the arm, apart from starting, preparing, Ray's start and stop and the report), and
 Ray's start-up overhead: ``ray.init`` of a local instance, the first trivial task, and the first task that
 imports vlncl and torch (what each new worker pays once), measured apart from the sweep.
 
@@ -177,11 +179,22 @@ def main() -> None:
         walls["processes-by-hand"] = _by_hand([[*common, "--threads", "1", "--seed", str(s), "--out",
                                                  str(tmp / "by-hand" / f"{a.method}-seed{s}")] for s in range(a.runs)])
         print(f"processes-by-hand: {a.runs} runs in {walls['processes-by-hand']:.1f} s", flush=True)
+
+        def results(arm: str, seed: int) -> dict:
+            if arm == "processes-by-hand":
+                run = tmp / "by-hand" / f"{a.method}-seed{seed}"
+            else:
+                run = tmp / arm / f"{a.method}-seed{seed}" if a.runs > 1 else tmp / arm  # --seeds 1 is one run folder
+            return json.loads((run / "results.json").read_text())
+
         def summary(arm: str, seed: int) -> dict:
-            run = tmp / arm / f"{a.method}-seed{seed}" if a.runs > 1 else tmp / arm  # --seeds 1 is one run folder
-            return {k: v for k, v in json.loads((run / "results.json").read_text()).items() if k != "timing"}
+            return {k: v for k, v in results(arm, seed).items() if k != "timing"}
 
         same = all(summary("ray", s) == summary("local-1-thread", s) for s in range(a.runs))
+        # Each run's own training and evaluation seconds (its results.json timing): what the runs cost inside
+        # each arm, apart from the command's start, its preparation, Ray's start and stop, and the report.
+        run_s = {arm: round(sum(results(arm, s)["timing"]["train_s"] + results(arm, s)["timing"]["eval_s"]
+                                for s in range(a.runs)) / a.runs, 1) for arm in walls}
         overhead = ray_overhead()
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -195,6 +208,7 @@ def main() -> None:
         "processes_by_hand_over_local_1_thread": round(walls["local-1-thread"] / walls["processes-by-hand"], 2),
         "ray_over_processes_by_hand": round(walls["processes-by-hand"] / walls["ray"], 2),
         "ray_results_equal_local_1_thread": same,
+        "mean_run_train_plus_eval_s": run_s,
         "ray_overhead": overhead,
     }
     print(json.dumps(out, indent=1))
