@@ -9,6 +9,10 @@ they print).
 
     python bench/base_agent_eval.py --full runs/base-seed0/model.pt --blind runs/blind-seed0/model.pt \
         [--full ... --blind ...] --data DATA --scenes SCENES --workdir W --out results/base-agent/NAME.json
+
+``--weights train_model`` evaluates the raw weights of checkpoints trained with a weight average (``train.ema``):
+their ``model`` is the average, their ``train_model`` the last iterate. Both come from one training run, so the
+two evaluations are a paired comparison of the average against the weights it was made from.
 """
 
 from __future__ import annotations
@@ -25,7 +29,7 @@ SPLITS = ("val_seen", "val_unseen")
 
 
 def evaluate(checkpoint: str, split: str, a, seed: int, tmp: Path) -> dict:
-    out = tmp / f"{Path(checkpoint).parent.name}-{split}-{seed}.json"
+    out = tmp / f"{Path(checkpoint).parent.name}-{Path(checkpoint).stem}-{split}-{seed}.json"
     cmd = [sys.executable, "-m", "vlncl.cli", "evaluate", "--checkpoint", checkpoint, "--split", split, "--out", str(out),
            "--data", a.data, "--scenes", a.scenes, "--workdir", a.workdir, "--preset", a.preset, "--seed", str(seed),
            "-q"] + (["--features", a.features] if a.features else []) + (["--threads", str(a.threads)] if a.threads else [])
@@ -92,6 +96,9 @@ def main() -> int:
     ap.add_argument("--workdir", default="vlncl-work")
     ap.add_argument("--preset", default="default")
     ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--weights", choices=("model", "train_model"), default="model",
+                    help="which weights to evaluate: model (what evaluate loads: the average, when there is one) or "
+                         "train_model (the raw weights of a run with train.ema)")
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     if len(a.full) != len(a.blind):
@@ -117,9 +124,18 @@ def main() -> int:
             if seeds["full"] != seeds["blind"] or st["blind"]["train_config"].get("blind") is not True:
                 raise SystemExit(f"{blind}: not the blind agent of {full}'s seed ({seeds})")
             seed = seeds["full"]
+            if a.weights == "train_model":
+                for k, p in (("full", full), ("blind", blind)):
+                    if "train_model" not in st[k]:
+                        raise SystemExit(f"{p}: has no train_model (it was trained without train.ema)")
+                    raw = {**st[k], "model": st[k]["train_model"]}
+                    del raw["train_model"]
+                    raw["train_config"] = {key: v for key, v in raw["train_config"].items() if key != "ema"}
+                    torch.save(raw, Path(d) / f"{k}-{seed}-raw.pt")
             for k, p in (("full", full), ("blind", blind)):
+                what = p if a.weights == "model" else str(Path(d) / f"{k}-{seed}-raw.pt")
                 agents[k][str(seed)] = {"checkpoint": str(p), "iterations": st[k]["step"],
-                                        **{sp: evaluate(p, sp, a, seed, Path(d)) for sp in SPLITS}}
+                                        **{sp: evaluate(what, sp, a, seed, Path(d)) for sp in SPLITS}}
             agents["random"][str(seed)] = {sp: evaluate("random", sp, a, seed, Path(d)) for sp in SPLITS}
             recipe = {k: v for k, v in st["full"]["train_config"].items() if k not in ("seed", "blind")}
             print(f"seed {seed}: full {agents['full'][str(seed)]['val_unseen']['metrics']['sr']:.1f}, blind "
@@ -130,7 +146,7 @@ def main() -> int:
     doc = {"benchmark": sets["version"], "episode_version": episode_version(a.data), "preset": a.preset,
            "how": "python bench/base_agent_eval.py (vlncl evaluate --checkpoint {full|blind|random} --split "
                   "{val_seen,val_unseen}, every instruction)",
-           "train": recipe, "agents": agents, "full_over_blind_val_unseen": {s: round(r, 4) for s, r in ratios.items()}}
+           "train": recipe, "weights": a.weights, "agents": agents, "full_over_blind_val_unseen": {s: round(r, 4) for s, r in ratios.items()}}
     atomic_write_json(Path(a.out), doc)
     from vlncl.report import base_agent_table, walk_table
 

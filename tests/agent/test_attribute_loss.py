@@ -177,3 +177,51 @@ def test_a_scene_from_a_users_mesh_is_refused(tmp_path):
     d = build_from_mesh(f, "myscan", tmp_path / "out")
     with pytest.raises(VlnclError, match="has nothing to predict there"):
         scene_targets(d)
+
+
+def test_goal_loss_is_the_global_tokens_prediction_of_the_goal(cl_inputs, tiny_dir):
+    """weights.goal: at every teacher-forced step the shared attribute head reads the global token, and the loss is
+    the per-step mean of its binary cross-entropy against the goal viewpoint's attributes; the other losses are
+    untouched, and the total gains exactly goal * G."""
+    from vlncl.agent.model import ModelConfig, Navigator
+    from vlncl.agent.pipeline import build_env
+    from vlncl.agent.rollout import Batcher, LossWeights, rollout
+    from vlncl.data.r2r import load_episodes
+    from vlncl.metrics import Geodesic
+
+    env = build_env(cl_inputs)
+    targets = viewpoint_targets(tiny_dir, _scans(tiny_dir))
+    batcher = Batcher(env, env.obs.dim, attributes=targets)
+    torch.manual_seed(0)
+    model = Navigator(ModelConfig(vocab_size=50, feat_dim=env.obs.dim, hidden=32, heads=4, text_layers=1,
+                                  cross_layers=1, attr_dim=len(ATTRIBUTES))).eval()
+    ep = load_episodes(cl_inputs.data / "R2R_train.json", env.graphs)[:1]  # one agent: every row is its step
+    dists = {ep[0]["scan"]: Geodesic(env.graphs[ep[0]["scan"]])}
+    tokens = torch.randint(4, 50, (1, 12))
+    seen = []
+    hook = model.attr_head.register_forward_hook(lambda m, i, o: seen.append(o.detach()) if o.dim() == 2 else None)
+    with torch.no_grad():
+        on = rollout(model, env, batcher, ep, tokens, dists, "teacher", LossWeights(attr=1.0, goal=0.5))
+    hook.remove()
+    with torch.no_grad():
+        off = rollout(model, env, batcher, ep, tokens, dists, "teacher", LossWeights(attr=1.0))
+    logits = torch.cat(seen)
+    assert logits.shape == (len(ep[0]["path"]), len(ATTRIBUTES))  # one decision per viewpoint of the path, stop included
+    want = torch.from_numpy(targets[(ep[0]["scan"], ep[0]["path"][-1])]).expand_as(logits)
+    G = torch.nn.functional.binary_cross_entropy_with_logits(logits, want, reduction="none").mean(-1).mean()
+    assert torch.allclose(on["losses"]["goal"], G)
+    assert "goal" not in off["losses"]
+    assert all(torch.equal(on["losses"][k], off["losses"][k]) for k in off["losses"])
+    assert torch.allclose(on["loss"], off["loss"] + 0.5 * G)
+
+
+def test_goal_loss_trains_and_gets_the_head_without_the_candidate_loss(cl_inputs, tmp_path):
+    ck = tmp_path / "goal" / "model.pt"
+    quick = {"train.eval_every": 10**9, "train.eval_episodes": 1}
+    train_base(cl_inputs, "tiny", ck, iterations=20, progress=False, sets={"weights.goal": 1.0, "train.lr": 3e-3, **quick})
+    st = load_checkpoint(ck)
+    assert st["model_config"]["attr_dim"] == len(ATTRIBUTES) and st["train_config"]["weights"]["goal"] == 1.0
+    log = [json.loads(x) for x in ck.with_suffix(".jsonl").read_text().splitlines()]
+    g = [r["loss/goal"] for r in log]
+    assert all("loss/attr" not in r for r in log)
+    assert len(g) == 20 and np.mean(g[-4:]) < 0.6 * np.mean(g[:4]), (g[:4], g[-4:])

@@ -318,7 +318,8 @@ class Navigator(nn.Module):
             ``logits`` (N, 1 + C + H): stop, candidates, visited nodes (invalid ones at the dtype's minimum);
             ``hist_scores`` (N, H): the visited nodes' scores before the action mask (for the history teacher);
             ``target_logits`` (N, grid*grid);
-            ``attr_logits`` (N, C, attr_dim), when the model has the candidate-attribute head.
+            ``attr_logits`` (N, C, attr_dim), when the model has the candidate-attribute head;
+            ``goal_attr_logits`` (N, attr_dim), the same head on the global token, when ``p["goal_attr"]``.
         """
         t = text.take(p.get("rows"))
         N = t.sent.shape[0]
@@ -354,4 +355,6 @@ class Navigator(nn.Module):
         }
         if self.cfg.attr_dim:
             out["attr_logits"] = self.attr_head(cand_tok)
+            if p.get("goal_attr"):  # the goal-attribute loss: what the global token expects the goal to show
+                out["goal_attr_logits"] = self.attr_head(g)
         return out

@@ -256,6 +256,8 @@ def split_overrides(sets: dict) -> tuple[dict, dict, dict]:
             raise VlnclError(f"--set {key}={value!r}: expected a number above 0")
         if name == "frame" and value not in ("world", "start"):
             raise VlnclError(f"--set {key}={value!r}: expected 'world' or 'start'")
+        if name == "ema" and not value < 1:
+            raise VlnclError(f"--set {key}={value!r}: a weight average's decay must be below 1 (0: off)")
         if name == "lr_schedule" and value not in LR_SCHEDULES:
             raise VlnclError(f"--set {key}={value!r}: expected one of {', '.join(LR_SCHEDULES)}")
         out[groups[0]][name] = value
@@ -300,7 +302,7 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
 
         mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim or 1280,
                            **{**sizes["model"], **m_set, **({"frame": frame} if frame else {}),
-                              **({"attr_dim": len(ATTRIBUTES)} if tcfg.weights.attr > 0 else {})})
+                              **({"attr_dim": len(ATTRIBUTES)} if tcfg.weights.attr > 0 or tcfg.weights.goal > 0 else {})})
     except (TypeError, ValueError) as e:
         raise VlnclError(f"train-base settings: {e}") from None
     from .model import config_problems
@@ -320,7 +322,7 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
 
     read_log(out.with_suffix(".jsonl"))  # a foreign log beside it is refused before anything is written
     targets = None
-    if tcfg.weights.attr > 0:  # read (and refused, for scenes without the attributes) before anything is written
+    if tcfg.weights.attr > 0 or tcfg.weights.goal > 0:  # read (and refused, for scenes without them) before anything is written
         from .attributes import viewpoint_targets
 
         targets = viewpoint_targets(inp.scenes, {e["scan"] for e in eps["train"]})

@@ -44,13 +44,18 @@ ANGLE = math.pi / 6
 
 @dataclass
 class LossWeights:
-    """L = il * IL + rl * RL + ht * HT + target * T (+ attr * A, the candidate-attribute auxiliary loss)."""
+    """L = il * IL + rl * RL + ht * HT + target * T (+ attr * A, the candidate-attribute auxiliary loss,
+    + goal * G, the goal-attribute auxiliary loss)."""
 
     il: float = 1.0
     rl: float = 0.5
     ht: float = 0.2
     target: float = 0.2
     attr: float = 0.0  # > 0: predict what each candidate's viewpoint shows (vlncl.agent.attributes)
+    # > 0: predict, from the global token at every step, what the goal's viewpoint shows, with the same head as
+    # the candidates' (so the global token and the candidate tokens meet in one attribute space). Only the
+    # instruction says where the goal is: the instruction-blind agent can learn no more than the prior.
+    goal: float = 0.0
 
 
 @dataclass
@@ -200,12 +205,16 @@ class Batcher:
             cat = np.zeros((N, C, A), np.float32)
             for i, d in enumerate(decs):
                 for k, c in enumerate(d.cands):
-                    t = self.attributes.get((d.scan, c.viewpoint))
-                    if t is None:
-                        raise VlnclError(f"no candidate-attribute targets for viewpoint {c.viewpoint!r} of scan {d.scan!r}")
-                    cat[i, k] = t
+                    cat[i, k] = self.attribute_target(d.scan, c.viewpoint)
             out["cand_attr"] = cat
         return out
+
+    def attribute_target(self, scan: str, viewpoint: str) -> np.ndarray:
+        """The multi-hot attributes of what a viewpoint shows (the targets of the attribute losses)."""
+        t = self.attributes.get((scan, viewpoint))
+        if t is None:
+            raise VlnclError(f"no attribute targets for viewpoint {viewpoint!r} of scan {scan!r}")
+        return t
 
 
 def teacher_index(state: AgentState, cands, hist, dist: Geodesic, goal: str) -> int:
@@ -248,9 +257,10 @@ class _Rollout:
     """The model side of one rollout: the instruction encoded once, the panoramas projected once, the losses."""
 
     def __init__(self, model, batcher: Batcher, states, text, fmask, frames, goals, dists, teach: bool, memo: dict | None,
-                 attributes: bool = False):
+                 attributes: bool = False, goal: bool = False):
         self.model, self.batcher, self.states, self.text, self.fmask = model, batcher, states, text, fmask
         self.attributes = attributes  # score the candidate-attribute loss
+        self.goal = goal  # score the goal-attribute loss
         self.memo = memo if fmask is None else None
         self.frames, self.goals, self.dists, self.teach = frames, goals, dists, teach
         self.B = len(states)
@@ -290,12 +300,15 @@ class _Rollout:
         same = len(decs) == self.B and bool((a["rows"] == np.arange(self.B)).all())
         parts = {"rows": None if same else rows, "view_img": view_img, "cand_img": cand_img, "hist_img": hist_img,
                  **{k: t(a[k]) for k in ("view_angles", "cand_angles", "cand_mask", "hist_angles", "hist_steps", "hist_xy",
-                                         "hist_mask", "hist_adj", "hist_action_mask")}}
+                                         "hist_mask", "hist_adj", "hist_action_mask")},
+                 **({"goal_attr": True} if self.goal else {})}
         out = m.decide(self.text, parts)
         if torch.isnan(out["logits"]).any():
             raise FloatingPointError("nan in the action logits")
         if "cand_attr" in a:
             out["cand_attr"], out["cand_mask"] = t(a["cand_attr"]), parts["cand_mask"]
+        if self.goal:
+            out["goal_attr"] = t(np.stack([self.batcher.attribute_target(d.scan, self.goals[d.agent]) for d in decs]))
         return out, a["cand_mask"].shape[1], a["hist_mask"].shape[1]
 
     def images(self, decs: list[Decision], rows: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
@@ -326,8 +339,9 @@ class _Rollout:
                              for d in decs], device=self.dev)
 
     def losses(self, out: dict, decs: list[Decision], C: int, cells: torch.Tensor) -> tuple:
-        """Per decision: cross-entropy to the teacher, to the history teacher, and to the target cell; and the
-        candidate-attribute loss (binary cross-entropy over the real candidates' attributes; zeros without it)."""
+        """Per decision: cross-entropy to the teacher, to the history teacher, and to the target cell; the
+        candidate-attribute loss (binary cross-entropy over the real candidates' attributes; zeros without it);
+        and the goal-attribute loss (binary cross-entropy of the goal's attributes; zeros without it)."""
         rows = torch.tensor([d.agent for d in decs], device=self.dev)
         ce = F.cross_entropy(out["logits"], self.teacher_targets(decs, C), reduction="none")
         hce = F.cross_entropy(out["hist_scores"], torch.tensor([d.hist_teacher for d in decs], device=self.dev), reduction="none")
@@ -338,7 +352,11 @@ class _Rollout:
             ace = (bce * m).sum(1) / m.sum(1).clamp(min=1)
         else:
             ace = torch.zeros_like(ce)
-        return ce, hce, tce, ace
+        if "goal_attr_logits" in out and "goal_attr" in out:
+            gce = F.binary_cross_entropy_with_logits(out["goal_attr_logits"], out["goal_attr"], reduction="none").mean(-1)
+        else:
+            gce = torch.zeros_like(ce)
+        return ce, hce, tce, ace, gce
 
     def step_logits(self, out: dict, decs: list[Decision], C: int, H: int) -> list:
         """Per step: the (B, 1 + C + H) logits (rows of finished agents at the minimum), action keys, active flags."""
@@ -432,7 +450,8 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
     # The candidate-attribute loss joins when it is weighted and the batcher has its targets. It is the
     # teacher-forced rollout's (the reference path's candidates), as IL is.
     aux = mode == "teacher" and w.attr > 0 and batcher.attributes is not None
-    run = _Rollout(model, batcher, states, text, fmask, frames, goals, dists, teach, memo, aux)
+    goal_aux = mode == "teacher" and w.goal > 0 and batcher.attributes is not None
+    run = _Rollout(model, batcher, states, text, fmask, frames, goals, dists, teach, memo, aux, goal_aux)
     cells = None
     if teach:
         cells, grid = [], model.grid.cpu()
@@ -440,7 +459,7 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
             pos = batcher.position
             cells.append(target_cell(grid, pos(s.scan, s.trajectory[0])[:2], pos(s.scan, goals[b])[:2], heading=frames[b]))
         cells = torch.tensor(cells, device=dev)
-    per_rec: list[tuple] = []  # (ce, hce, tce, ace, decisions) per model call
+    per_rec: list[tuple] = []  # (ce, hce, tce, ace, gce, decisions) per model call
     logps, rewards, alive, steps_out = [], [], [], []
     if mode == "teacher":
         decs: list[Decision] = []
@@ -503,15 +522,15 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
         return result
     zero = torch.zeros((), device=dev)
     if per_rec:
-        ce, hce, tce, ace = (torch.cat([r[i] for r in per_rec]) for i in range(4))
-        decs_all = [d for r in per_rec for d in r[4]]
+        ce, hce, tce, ace, gce = (torch.cat([r[i] for r in per_rec]) for i in range(5))
+        decs_all = [d for r in per_rec for d in r[5]]
         steps = torch.tensor([d.step for d in decs_all], device=dev)
         agents = torch.tensor([d.agent for d in decs_all], device=dev)
-        IL, HT, T, A = (_per_step_mean(x, steps) for x in (ce, hce, tce, ace))
+        IL, HT, T, A, G = (_per_step_mean(x, steps) for x in (ce, hce, tce, ace, gce))
         ce_sum = torch.zeros(B, device=dev).index_add_(0, agents, ce.detach())
         ce_n = torch.zeros(B, device=dev).index_add_(0, agents, torch.ones_like(ce))
     else:
-        IL = HT = T = A = zero
+        IL = HT = T = A = G = zero
         ce_sum = ce_n = torch.zeros(B, device=dev)
     result["episode_ce"] = (ce_sum / ce_n.clamp(min=1)).cpu()
     if mode == "sample" and logps:
@@ -530,8 +549,11 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
         result["losses"] = {"rl": IL, "ht": HT, "target": T}
         result["loss"] = w.rl * IL + w.ht * HT + w.target * T
     else:
-        result["losses"] = {"il": IL, "ht": HT, "target": T, **({"attr": A} if aux else {})}
+        result["losses"] = {"il": IL, "ht": HT, "target": T, **({"attr": A} if aux else {}),
+                            **({"goal": G} if goal_aux else {})}
         result["loss"] = w.il * IL + w.ht * HT + w.target * T
         if aux:
             result["loss"] = result["loss"] + w.attr * A
+        if goal_aux:
+            result["loss"] = result["loss"] + w.goal * G
     return result

@@ -50,6 +50,11 @@ class TrainConfig:
     seed: int = 0
     blind: bool = False  # blank the instruction (the instruction-blind baseline)
     word_dropout: float = 0.0  # share of an instruction's words replaced by <unk> in each training rollout
+    # Decay of an exponential moving average of the weights (Polyak averaging), bias-corrected: after step t the
+    # average is sum_s d^(t-s) w_s / sum_s d^(t-s), so it holds no trace of the initial weights. 0: off. When on,
+    # the checkpoint's "model" is the average (what evaluate and run-continual load) and "train_model" holds the
+    # raw weights that training goes on from. It draws no random numbers: training is the same with it or without.
+    ema: float = 0.0
     weights: LossWeights = field(default_factory=LossWeights)
 
 
@@ -100,13 +105,43 @@ def drop_words(tokens: torch.Tensor, tok, p: float, generator: torch.Generator) 
 # --------------------------------------------------------------------------- checkpoints
 
 
-def save_checkpoint(path: Path, model, optim, step: int, cfg: TrainConfig, mcfg: ModelConfig, extra: dict | None = None) -> None:
-    """Atomic: written to a temporary file in the same folder, then renamed."""
+def _weights(model) -> dict:
+    return {k: v.detach().cpu() for k, v in _unwrap(model).state_dict().items()}
+
+
+# Fields added after the benchmark was frozen, with their "off" values: a checkpoint records them only when
+# they are on, so a checkpoint of the frozen recipe has the bytes it had before they existed (the final runs
+# name their base agent by sha256).
+LATER_TRAIN_FIELDS = {"ema": 0.0}
+LATER_WEIGHT_FIELDS = {"goal": 0.0}
+
+
+def recorded_train_config(cfg: TrainConfig) -> dict:
+    """The train config a checkpoint records: :data:`LATER_TRAIN_FIELDS` and :data:`LATER_WEIGHT_FIELDS` are
+    left out where they are off."""
+    out = _plain(asdict(cfg))
+    for k, off in LATER_TRAIN_FIELDS.items():
+        if out.get(k) == off:
+            out.pop(k)
+    for k, off in LATER_WEIGHT_FIELDS.items():
+        if out["weights"].get(k) == off:
+            out["weights"].pop(k)
+    return out
+
+
+def save_checkpoint(path: Path, model, optim, step: int, cfg: TrainConfig, mcfg: ModelConfig, extra: dict | None = None,
+                    average=None) -> None:
+    """Atomic: written to a temporary file in the same folder, then renamed.
+
+    ``average``: the weight average (:attr:`TrainConfig.ema`); then it is the checkpoint's ``model`` and ``model``'s
+    own weights go to ``train_model``.
+    """
     state = {
-        "model": {k: v.detach().cpu() for k, v in _unwrap(model).state_dict().items()},
+        "model": _weights(model if average is None else average),
+        **({"train_model": _weights(model)} if average is not None else {}),
         "optim": optim.state_dict() if optim is not None else {},
         "step": int(step),
-        "train_config": _plain(asdict(cfg)),
+        "train_config": recorded_train_config(cfg),
         "model_config": asdict(mcfg),
         "extra": extra or {},
     }
@@ -140,18 +175,21 @@ def load_checkpoint(path: Path, mcfg: ModelConfig | None = None) -> dict:
     for k, want in (("step", int), ("train_config", dict), ("extra", dict)):
         if k in state and not isinstance(state[k], want):
             raise VlnclError(f"{path}: field {k!r} is {type(state[k]).__name__}, expected {want.__name__}")
-    bad = [k for k, v in state["model"].items() if not isinstance(v, torch.Tensor)]
+    if "train_model" in state and not isinstance(state["train_model"], dict):
+        raise VlnclError(f"{path}: field 'train_model' is {type(state['train_model']).__name__}, expected dict")
+    weight_sets = [k for k in ("model", "train_model") if k in state]
+    bad = [(s, k) for s in weight_sets for k, v in state[s].items() if not isinstance(v, torch.Tensor)]
     if bad:
-        raise VlnclError(f"{path}: weight {bad[0]!r} is not a tensor")
+        raise VlnclError(f"{path}: weight {bad[0][1]!r} of {bad[0][0]!r} is not a tensor")
     tc = state.get("train_config", {})
     for k, default in (("max_actions", 15), ("blind", False)):
         if k in tc:
             check_setting(k, tc[k], default, f"{path}: train_config")
     if "max_actions" in tc and tc["max_actions"] < 1:
         raise VlnclError(f"{path}: train_config max_actions={tc['max_actions']}: expected at least 1")
-    bad = [k for k, v in state["model"].items() if v.is_floating_point() and not torch.isfinite(v).all()]
+    bad = [(s, k) for s in weight_sets for k, v in state[s].items() if v.is_floating_point() and not torch.isfinite(v).all()]
     if bad:
-        raise VlnclError(f"{path}: weight {bad[0]!r} holds NaN or infinite values ({len(bad)} such tensors)")
+        raise VlnclError(f"{path}: weight {bad[0][1]!r} of {bad[0][0]!r} holds NaN or infinite values ({len(bad)} such tensors)")
     model_config(path, state)  # unknown fields or values of the wrong type fail here
     _check_feature_record_shape(path, state.get("extra", {}).get("features"))
     _check_weights_fit(path, state)  # here, not after the inputs are built: a wrong checkpoint costs nothing
@@ -232,10 +270,11 @@ def load_navigator(path, state: dict, device: str = "cpu") -> Navigator:
     return nav.to(device)
 
 
-def load_weights(nav: Navigator, path, state: dict) -> None:
-    """Load a checkpoint's weights into ``nav``; weights that do not fit its config are an error naming the file."""
+def load_weights(nav: Navigator, path, state: dict, key: str = "model") -> None:
+    """Load a checkpoint's weights (``key``: ``model``, or ``train_model``, the raw weights of a run with a weight
+    average) into ``nav``; weights that do not fit its config are an error naming the file."""
     try:
-        nav.load_state_dict(state["model"])
+        nav.load_state_dict(state[key])
     except RuntimeError as e:
         lines = [x.strip() for x in str(e).splitlines() if x.strip()]
         raise VlnclError(f"{path}: its weights do not fit the model its model_config describes "
@@ -426,7 +465,8 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
 
     ``episode_version``: the version of the episodes' generator (recorded, and checked when resuming);
     by default the current generator's, for episodes made by this code. ``attributes``: the targets of the
-    candidate-attribute loss (:func:`vlncl.agent.attributes.viewpoint_targets`), needed when ``cfg.weights.attr > 0``.
+    attribute losses (:func:`vlncl.agent.attributes.viewpoint_targets`), needed when ``cfg.weights.attr > 0`` or
+    ``cfg.weights.goal > 0``.
 
     Args:
         stop_after: stop after this many iterations of this call (to test resuming).
@@ -453,17 +493,31 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
         if had != episode_version:
             raise VlnclError(f"{out}: trained on episodes of version {had}, not {episode_version}; it cannot go on "
                              "training on these (move it aside, or name another --out)")
-        load_weights(nav, out, state)
+        recorded_ema = float(state.get("train_config", {}).get("ema", 0.0) or 0.0)
+        if ("train_model" in state) != (cfg.ema > 0) or recorded_ema != cfg.ema:
+            raise VlnclError(f"{out}: trained with train.ema={recorded_ema}, not {cfg.ema}; a weight average cannot be "
+                             "switched on, off or changed in the middle of a run (move it aside, or name another --out)")
+        load_weights(nav, out, state, "train_model" if cfg.ema > 0 else "model")
         if state["optim"]:
             optim.load_state_dict(state["optim"])
         start = state["step"]
+    average = None
+    if cfg.ema > 0 and rank == 0:  # only rank 0 evaluates and saves
+        import copy
+
+        average = copy.deepcopy(nav).eval()
+        if out.is_file():
+            load_weights(average, out, state)
+        for q in average.parameters():
+            q.requires_grad_(False)
     step_loss = IterationLoss(nav)
     if world > 1:
         step_loss = torch.nn.parallel.DistributedDataParallel(step_loss, find_unused_parameters=True,
                                                               device_ids=[dev.index] if dev.type == "cuda" else None)
-    if cfg.weights.attr > 0 and (attributes is None or not model_cfg.attr_dim):
-        raise VlnclError("weights.attr > 0 needs the candidate-attribute targets and a model with attr_dim > 0")
-    batcher = Batcher(env, model_cfg.feat_dim, str(dev), attributes if cfg.weights.attr > 0 else None)
+    wants_attr = cfg.weights.attr > 0 or cfg.weights.goal > 0
+    if wants_attr and (attributes is None or not model_cfg.attr_dim):
+        raise VlnclError("weights.attr > 0 or weights.goal > 0 needs the attribute targets and a model with attr_dim > 0")
+    batcher = Batcher(env, model_cfg.feat_dim, str(dev), attributes if wants_attr else None)
     items = instructions_of(train_eps)
     dists = {s: Geodesic(env.graphs[s]) for s in sorted({it["scan"] for it in items})}
     log_path = log_path or out.with_suffix(".jsonl")
@@ -502,6 +556,11 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
         optim.step()
         it += 1
         done_now += 1
+        if average is not None:  # step it of the bias-corrected average: w = (1 - d) / (1 - d^it)
+            w = (1.0 - cfg.ema) / (1.0 - cfg.ema ** it)
+            with torch.no_grad():
+                for q, p in zip(average.parameters(), nav.parameters()):
+                    q.lerp_(p.detach(), w)
         logs = {"loss": float(loss.detach()), **{f"loss/{k}": v for k, v in logs.items()}}
         if world > 1:  # each rank's losses are of its slice of the batch: the log gets the mean over the ranks
             keys = sorted(logs)  # the same keys on every rank (they follow the config)
@@ -511,7 +570,7 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
         rec = {"iter": it, **{k: round(v, 5) for k, v in logs.items()}}
         if val and rank == 0 and (it % cfg.eval_every == 0 or it == cfg.iterations):
             for split, eps in val.items():
-                m, _ = evaluate(nav, env, batcher, tok, eps, limit=cfg.eval_episodes, blind=cfg.blind)
+                m, _ = evaluate(nav if average is None else average, env, batcher, tok, eps, limit=cfg.eval_episodes, blind=cfg.blind)
                 last_eval[split] = m
                 rec.update({f"eval/{split}/{k}": round(v, 3) for k, v in m.items()})
         if rank == 0:
@@ -519,7 +578,7 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
                 f.write(json.dumps(rec) + "\n")
             if it % cfg.ckpt_every == 0 or it == cfg.iterations:
                 save_checkpoint(out, nav, optim, it, cfg, model_cfg, {"eval": last_eval, "features": features,
-                                                                   "episodes": {"version": episode_version}})
+                                                                   "episodes": {"version": episode_version}}, average)
             bar.set_postfix(loss=f"{logs['loss']:.3f}", sr=f"{last_eval.get('val_unseen', {}).get('sr', float('nan')):.1f}")
             bar.update()
         if stop_after is not None and done_now >= stop_after:
@@ -527,5 +586,6 @@ def train(model_cfg: ModelConfig, cfg: TrainConfig, env: NavEnv, tok, train_eps:
     bar.close()
     if rank == 0 and it % cfg.ckpt_every != 0:
         save_checkpoint(out, nav, optim, it, cfg, model_cfg, {"eval": last_eval, "features": features,
-                                                                   "episodes": {"version": episode_version}})
-    return {"iterations": it, "seconds": round(time.perf_counter() - t0, 2), "eval": last_eval, "model": nav}
+                                                                   "episodes": {"version": episode_version}}, average)
+    return {"iterations": it, "seconds": round(time.perf_counter() - t0, 2), "eval": last_eval,
+            "model": nav if average is None else average}
