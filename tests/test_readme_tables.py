@@ -118,7 +118,8 @@ def test_dual_sr_at_beta_one_is_its_inner_loop_to_the_last_digit(folder):
 # The base agent's tables of the current benchmark: what vlncl.report.base_agent_table prints from the committed
 # evaluations (bench/base_agent_eval.py), verbatim.
 BASE_AGENT = ["results/base-agent/default-v5-e5.json", "results/base-agent/default-v6-e5.json",
-              "results/base-agent/default-v7-e5.json", "results/base-agent/default-v5-e5-cosine.json"]
+              "results/base-agent/default-v7-e5.json", "results/base-agent/default-v5-e5-cosine.json",
+              "results/base-agent/default-v5-e5-ema0.995.json"]
 
 
 @pytest.mark.parametrize("path", BASE_AGENT)
@@ -202,3 +203,30 @@ def test_the_final_runs_plan_is_the_readmes():
     assert len(set(names)) == len(plan) == 86 and "ewc-lam0.01-seed0" in names
     text = (ROOT / "README.md").read_text()
     assert f"{len(plan)} runs a stream" in text and f"({len(plan)} runs in all" not in text
+
+
+# The README's raw-against-average table (train.ema): each cell is val_unseen SR (val_seen SR) of one committed evaluation.
+AVERAGE_TABLE = "| val_unseen SR (val_seen), seed 0 | 900 iterations, raw | 900, average | 1800, raw | **1800, average** |"
+AVERAGE_FILES = ["default-v5-e5-ema0.995-it900-raw", "default-v5-e5-ema0.995-it900", "default-v5-e5-ema0.995-raw",
+                 "default-v5-e5-ema0.995"]
+
+
+def test_the_readme_weight_average_table_is_the_committed_evaluations():
+    import json
+
+    lines = (ROOT / "README.md").read_text().splitlines()
+    i = lines.index(AVERAGE_TABLE) + 2
+    rows = {}
+    while lines[i].startswith("|"):
+        cells = [c.strip().replace("*", "") for c in lines[i].strip("|").split("|")]
+        rows[cells[0]] = cells[1:]
+        i += 1
+    docs = [json.loads((ROOT / f"results/base-agent/{f}.json").read_text()) for f in AVERAGE_FILES]
+    assert [d["weights"] for d in docs] == ["train_model", "model", "train_model", "model"]
+    assert [d["agents"]["full"]["0"]["iterations"] for d in docs] == [900, 900, 1800, 1800]
+    for agent, row in (("full", "full agent"), ("blind", "instruction-blind agent")):
+        want = [f"{d['agents'][agent]['0']['val_unseen']['metrics']['sr']:.1f} "
+                f"({d['agents'][agent]['0']['val_seen']['metrics']['sr']:.1f})" for d in docs]
+        assert rows[row] == want, (row, rows[row], want)
+    ratios = [f"{d['full_over_blind_val_unseen']['0']:.2f}x" for d in docs]
+    assert rows["full over blind"] == ratios
