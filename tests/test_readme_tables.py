@@ -119,7 +119,7 @@ def test_dual_sr_at_beta_one_is_its_inner_loop_to_the_last_digit(folder):
 # evaluations (bench/base_agent_eval.py), verbatim.
 BASE_AGENT = ["results/base-agent/default-v5-e5.json", "results/base-agent/default-v6-e5.json",
               "results/base-agent/default-v7-e5.json", "results/base-agent/default-v5-e5-cosine.json",
-              "results/base-agent/default-v5-e5-ema0.995.json"]
+              "results/base-agent/default-v5-e5-ema0.995.json", "results/base-agent/default-v5-e5-ema0.995-goal1-raw.json"]
 
 
 @pytest.mark.parametrize("path", BASE_AGENT)
@@ -211,19 +211,26 @@ AVERAGE_FILES = ["default-v5-e5-ema0.995-it900-raw", "default-v5-e5-ema0.995-it9
                  "default-v5-e5-ema0.995"]
 
 
-def test_the_readme_weight_average_table_is_the_committed_evaluations():
+GOAL_TABLE = "| val_unseen SR (val_seen), seed 0, 1800 iterations | raw | average | goal loss, raw | goal loss, average |"
+GOAL_FILES = ["default-v5-e5-ema0.995-raw", "default-v5-e5-ema0.995", "default-v5-e5-ema0.995-goal1-raw",
+              "default-v5-e5-ema0.995-goal1"]
+
+
+@pytest.mark.parametrize("header, files, iterations", [(AVERAGE_TABLE, AVERAGE_FILES, [900, 900, 1800, 1800]),
+                                                        (GOAL_TABLE, GOAL_FILES, [1800] * 4)])
+def test_the_readme_weight_average_tables_are_the_committed_evaluations(header, files, iterations):
     import json
 
     lines = (ROOT / "README.md").read_text().splitlines()
-    i = lines.index(AVERAGE_TABLE) + 2
+    i = lines.index(header) + 2
     rows = {}
     while lines[i].startswith("|"):
         cells = [c.strip().replace("*", "") for c in lines[i].strip("|").split("|")]
         rows[cells[0]] = cells[1:]
         i += 1
-    docs = [json.loads((ROOT / f"results/base-agent/{f}.json").read_text()) for f in AVERAGE_FILES]
+    docs = [json.loads((ROOT / f"results/base-agent/{f}.json").read_text()) for f in files]
     assert [d["weights"] for d in docs] == ["train_model", "model", "train_model", "model"]
-    assert [d["agents"]["full"]["0"]["iterations"] for d in docs] == [900, 900, 1800, 1800]
+    assert [d["agents"]["full"]["0"]["iterations"] for d in docs] == iterations
     for agent, row in (("full", "full agent"), ("blind", "instruction-blind agent")):
         want = [f"{d['agents'][agent]['0']['val_unseen']['metrics']['sr']:.1f} "
                 f"({d['agents'][agent]['0']['val_seen']['metrics']['sr']:.1f})" for d in docs]
