@@ -58,12 +58,11 @@ def test_targets_are_the_rendered_attributes(tiny_dir):
             assert {a for a in on if a.split(":")[0] in ("floor", "walls", "colour")} == want, (scan, v["id"])
 
 
-def test_each_candidate_gets_its_own_targets_and_padding_counts_for_nothing(cl_inputs, tiny_dir):
+def _small_attribute_model(cl_inputs, tiny_dir):
+    """The tiny set's environment, its attribute targets, a batcher that has them, and a small seeded model with the head."""
     from vlncl.agent.model import ModelConfig, Navigator
     from vlncl.agent.pipeline import build_env
-    from vlncl.agent.rollout import Batcher, _Rollout
-    from vlncl.data.r2r import load_episodes
-    from vlncl.metrics import Geodesic
+    from vlncl.agent.rollout import Batcher
 
     env = build_env(cl_inputs)
     targets = viewpoint_targets(tiny_dir, _scans(tiny_dir))
@@ -71,6 +70,15 @@ def test_each_candidate_gets_its_own_targets_and_padding_counts_for_nothing(cl_i
     torch.manual_seed(0)
     model = Navigator(ModelConfig(vocab_size=50, feat_dim=env.obs.dim, hidden=32, heads=4, text_layers=1,
                                   cross_layers=1, attr_dim=len(ATTRIBUTES))).eval()
+    return env, targets, batcher, model
+
+
+def test_each_candidate_gets_its_own_targets_and_padding_counts_for_nothing(cl_inputs, tiny_dir):
+    from vlncl.agent.rollout import _Rollout
+    from vlncl.data.r2r import load_episodes
+    from vlncl.metrics import Geodesic
+
+    env, targets, batcher, model = _small_attribute_model(cl_inputs, tiny_dir)
     eps = load_episodes(cl_inputs.data / "R2R_train.json", env.graphs)[:6]
     states = env.reset(eps)
     text = model.encode_text(torch.randint(4, 50, (len(eps), 12)))
@@ -183,18 +191,11 @@ def test_goal_loss_is_the_global_tokens_prediction_of_the_goal(cl_inputs, tiny_d
     """weights.goal: at every teacher-forced step the shared attribute head reads the global token, and the loss is
     the per-step mean of its binary cross-entropy against the goal viewpoint's attributes; the other losses are
     untouched, and the total gains exactly goal * G."""
-    from vlncl.agent.model import ModelConfig, Navigator
-    from vlncl.agent.pipeline import build_env
-    from vlncl.agent.rollout import Batcher, LossWeights, rollout
+    from vlncl.agent.rollout import LossWeights, rollout
     from vlncl.data.r2r import load_episodes
     from vlncl.metrics import Geodesic
 
-    env = build_env(cl_inputs)
-    targets = viewpoint_targets(tiny_dir, _scans(tiny_dir))
-    batcher = Batcher(env, env.obs.dim, attributes=targets)
-    torch.manual_seed(0)
-    model = Navigator(ModelConfig(vocab_size=50, feat_dim=env.obs.dim, hidden=32, heads=4, text_layers=1,
-                                  cross_layers=1, attr_dim=len(ATTRIBUTES))).eval()
+    env, targets, batcher, model = _small_attribute_model(cl_inputs, tiny_dir)
     ep = load_episodes(cl_inputs.data / "R2R_train.json", env.graphs)[:1]  # one agent: every row is its step
     dists = {ep[0]["scan"]: Geodesic(env.graphs[ep[0]["scan"]])}
     tokens = torch.randint(4, 50, (1, 12))

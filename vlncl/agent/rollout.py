@@ -526,7 +526,8 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
         decs_all = [d for r in per_rec for d in r[5]]
         steps = torch.tensor([d.step for d in decs_all], device=dev)
         agents = torch.tensor([d.agent for d in decs_all], device=dev)
-        IL, HT, T, A, G = (_per_step_mean(x, steps) for x in (ce, hce, tce, ace, gce))
+        IL, HT, T, A = (_per_step_mean(x, steps) for x in (ce, hce, tce, ace))
+        G = _per_step_mean(gce, steps) if goal_aux else zero
         ce_sum = torch.zeros(B, device=dev).index_add_(0, agents, ce.detach())
         ce_n = torch.zeros(B, device=dev).index_add_(0, agents, torch.ones_like(ce))
     else:
