@@ -51,9 +51,33 @@ def _setup(a):
     env = build_env(inp)
     tok = Tokenizer.load(inp.data / "vocab.txt")
     sizes = PRESET_TRAIN[a.preset]
-    mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim, **sizes["model"])
     eps = {sp: load_episodes(inp.data / f"R2R_{sp}.json", env.graphs) for sp in ("train", "val_unseen")}
-    return env, tok, sizes, mcfg, eps, base
+    extra, attr = _train_inputs(a.preset, inp, eps["train"])
+    mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim, **sizes["model"], **attr)
+    return env, tok, sizes, mcfg, eps, base, extra
+
+
+def _train_inputs(preset: str, inp, train_eps: list[dict]) -> tuple[dict, dict]:
+    """What ``train()`` needs besides the recipe, as ``train_base`` passes it: the episodes' version (a resumed
+    base agent refuses another) and, when the recipe has an attribute loss, its targets and the head's size.
+    Empty for a commit whose ``train()`` predates them, which trained without them."""
+    import inspect
+
+    from vlncl.agent.trainer import train
+
+    params = inspect.signature(train).parameters
+    extra, attr = {}, {}
+    if "episode_version" in params:
+        from vlncl.data.episodes import episode_version
+
+        extra["episode_version"] = episode_version(inp.data)
+    w = _train_config(preset, {"train": {}}, 1).weights if "attributes" in params else None
+    if w is not None and (w.attr > 0 or getattr(w, "goal", 0) > 0):
+        from vlncl.agent.attributes import ATTRIBUTES, viewpoint_targets
+
+        extra["attributes"] = viewpoint_targets(inp.scenes, {e["scan"] for e in train_eps})
+        attr["attr_dim"] = len(ATTRIBUTES)
+    return extra, attr
 
 
 def _train_config(preset: str, sizes: dict, n: int):
@@ -92,13 +116,13 @@ def measure(a) -> dict:
     from vlncl.agent.rollout import Batcher
     from vlncl.agent.trainer import evaluate, load_checkpoint, train
 
-    env, tok, sizes, mcfg, eps, base = _setup(a)
+    env, tok, sizes, mcfg, eps, base, extra = _setup(a)
     rank = int(os.environ.get("RANK", "0"))
     cfg = lambda n: _train_config(a.preset, sizes, n)  # noqa: E731
     with tempfile.TemporaryDirectory() as d:
-        train(mcfg, cfg(3), env, tok, eps["train"], Path(d) / "warm.pt", progress=False)
+        train(mcfg, cfg(3), env, tok, eps["train"], Path(d) / "warm.pt", progress=False, **extra)
         t = time.perf_counter()
-        train(mcfg, cfg(a.iterations), env, tok, eps["train"], Path(d) / "ck.pt", progress=False)
+        train(mcfg, cfg(a.iterations), env, tok, eps["train"], Path(d) / "ck.pt", progress=False, **extra)
         train_s = time.perf_counter() - t
     st = load_checkpoint(base)
     mcfg_base = _base_config(st, base)
@@ -111,7 +135,7 @@ def measure(a) -> dict:
         done = int(st["step"])
         t = time.perf_counter()
         train(mcfg_base, cfg(done + a.iterations), env, tok, eps["train"], Path(d) / "ck.pt",
-              progress=False)
+              progress=False, **extra)
         trained_s = time.perf_counter() - t
     if rank != 0:  # under --procs, rank 0 evaluates and reports
         return {}
@@ -161,16 +185,16 @@ def profile(a) -> None:
     from vlncl.agent.rollout import Batcher
     from vlncl.agent.trainer import evaluate, load_checkpoint, train
 
-    env, tok, sizes, mcfg, eps, base = _setup(a)
+    env, tok, sizes, mcfg, eps, base, extra = _setup(a)
     cfg = lambda n: _train_config(a.preset, sizes, n)  # noqa: E731
     st = load_checkpoint(base)
     mcfg_base = _base_config(st, base)
     model = Navigator(mcfg_base)
     model.load_state_dict(st["model"])
     with tempfile.TemporaryDirectory() as d:
-        train(mcfg, cfg(3), env, tok, eps["train"], Path(d) / "warm.pt", progress=False)
+        train(mcfg, cfg(3), env, tok, eps["train"], Path(d) / "warm.pt", progress=False, **extra)
         evaluate(model, env, Batcher(env, model.cfg.feat_dim), tok, eps["val_unseen"], limit=32)
-        for what, fn in (("training iteration", lambda: train(mcfg, cfg(a.iterations), env, tok, eps["train"], Path(d) / "p.pt", progress=False)),
+        for what, fn in (("training iteration", lambda: train(mcfg, cfg(a.iterations), env, tok, eps["train"], Path(d) / "p.pt", progress=False, **extra)),
                          ("evaluation batch of 16", lambda: evaluate(model, env, Batcher(env, model.cfg.feat_dim), tok, eps["val_unseen"], limit=a.eval_episodes))):
             pr = cProfile.Profile()
             t = time.perf_counter()
