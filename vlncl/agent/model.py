@@ -54,6 +54,11 @@ class ModelConfig:
     # Outputs of the candidate-attribute head (vlncl.agent.attributes; 0: no head). Set by the run from
     # weights.attr, not by hand.
     attr_dim: int = 0
+    # Also score the stop as the current node: the stop logit adds the action head's score of the current
+    # viewpoint's history token against the global token (as a candidate is scored), so the evidence that a
+    # neighbour is where the instruction leads is also evidence about here. Off: the stop is the global token's
+    # alone, as in the frozen benchmark's base agent. No weights of its own.
+    stop_here: bool = False
 
 
 def config_problems(cfg: ModelConfig, max_actions: int | None = None) -> list[str]:
@@ -296,7 +301,8 @@ class Navigator(nn.Module):
                 ``cand_feats`` (B, C, D), ``cand_angles`` (B, C, 5), ``cand_mask`` (B, C);
                 ``hist_feats`` (B, H, D) (each visited node's mean view feature), ``hist_angles`` (B, H, 4),
                 ``hist_steps`` (B, H) long, ``hist_xy`` (B, H, 2), ``hist_mask`` (B, H), ``hist_adj`` (B, H, H),
-                ``hist_action_mask`` (B, H); optionally ``feat_mask`` (B, D) from :meth:`feature_mask`.
+                ``hist_action_mask`` (B, H); optionally ``feat_mask`` (B, D) from :meth:`feature_mask`;
+                ``hist_here`` (B,) long, the current viewpoint's history slot, when ``cfg.stop_here``.
 
         Returns: as :meth:`decide`.
         """
@@ -342,6 +348,9 @@ class Navigator(nn.Module):
         c0 = 1 + H + 36
         cand_tok, hist_tok, tgt_tok = x[:, c0 : c0 + C], x[:, hs], x[:, c0 + C :]
         stop = self.stop_head(g)  # (N, 1)
+        if self.cfg.stop_here:  # the current node scored as a candidate is: is here where the instruction leads?
+            here = hist_tok.gather(1, p["hist_here"].view(N, 1, 1).expand(-1, 1, h)).squeeze(1)  # (N, h)
+            stop = stop + self.act_head(here * g)
         cand_logit = self.act_head(cand_tok * g[:, None]).squeeze(-1)  # (N, C)
         hist_logit = self.act_head(hist_tok * g[:, None]).squeeze(-1)  # (N, H)
         neg = torch.finfo(x.dtype).min

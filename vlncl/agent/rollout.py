@@ -199,7 +199,8 @@ class Batcher:
         vang = np.stack([np.sin(vh), np.cos(vh), np.sin(ve), np.cos(ve)], axis=-1).astype(np.float32)
         out = {"view_angles": vang, "cand_view": cv, "cand_angles": ca,
                "cand_mask": cm, "hist_rec": hr, "hist_angles": ha, "hist_steps": hs, "hist_xy": hxy, "hist_mask": hm,
-               "hist_adj": hadj, "hist_action_mask": ham, "rows": np.array([d.agent for d in decs], np.int64)}
+               "hist_adj": hadj, "hist_action_mask": ham, "rows": np.array([d.agent for d in decs], np.int64),
+               "hist_here": np.array([d.hist.index(d.viewpoint) for d in decs], np.int64)}
         if attributes:
             A = len(next(iter(self.attributes.values())))
             cat = np.zeros((N, C, A), np.float32)
@@ -301,6 +302,7 @@ class _Rollout:
         parts = {"rows": None if same else rows, "view_img": view_img, "cand_img": cand_img, "hist_img": hist_img,
                  **{k: t(a[k]) for k in ("view_angles", "cand_angles", "cand_mask", "hist_angles", "hist_steps", "hist_xy",
                                          "hist_mask", "hist_adj", "hist_action_mask")},
+                 **({"hist_here": t(a["hist_here"])} if m.cfg.stop_here else {}),
                  **({"goal_attr": True} if self.goal else {})}
         out = m.decide(self.text, parts)
         if torch.isnan(out["logits"]).any():

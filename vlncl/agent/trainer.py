@@ -114,6 +114,12 @@ def _weights(model) -> dict:
 # name their base agent by sha256).
 LATER_TRAIN_FIELDS = {"ema": 0.0}
 LATER_WEIGHT_FIELDS = {"goal": 0.0}
+LATER_MODEL_FIELDS = {"stop_here": False}
+
+
+def recorded_model_config(mcfg: ModelConfig) -> dict:
+    """The model config a checkpoint records: :data:`LATER_MODEL_FIELDS` are left out where they are off."""
+    return {k: v for k, v in asdict(mcfg).items() if not (k in LATER_MODEL_FIELDS and v == LATER_MODEL_FIELDS[k])}
 
 
 def recorded_train_config(cfg: TrainConfig) -> dict:
@@ -142,7 +148,7 @@ def save_checkpoint(path: Path, model, optim, step: int, cfg: TrainConfig, mcfg:
         "optim": optim.state_dict() if optim is not None else {},
         "step": int(step),
         "train_config": recorded_train_config(cfg),
-        "model_config": asdict(mcfg),
+        "model_config": recorded_model_config(mcfg),
         "extra": extra or {},
     }
     buf = io.BytesIO()
