@@ -8,7 +8,11 @@ agent walked on val_unseen by path length (``tests/test_readme_tables.py`` check
 they print).
 
     python bench/base_agent_eval.py --full runs/base-seed0/model.pt --blind runs/blind-seed0/model.pt \
-        [--full ... --blind ...] --data DATA --scenes SCENES --workdir W --out results/base-agent/NAME.json
+        [--full ... --blind ...] --data DATA [--data ...] --scenes SCENES --workdir W --out results/base-agent/NAME.json
+
+``--data`` once evaluates every seed on those episodes; once per ``--full`` (in the same order), each seed on its
+own: ``train-base --seed N`` makes and trains on episodes of seed N (``DATA`` ends in ``-seedN-e5``), whose
+vocabulary is not seed 0's.
 
 ``--weights train_model`` evaluates the raw weights of checkpoints trained with a weight average (``train.ema``):
 their ``model`` is the average, their ``train_model`` the last iterate. Both come from one training run, so the
@@ -28,15 +32,15 @@ from pathlib import Path
 SPLITS = ("val_seen", "val_unseen")
 
 
-def evaluate(checkpoint: str, split: str, a, seed: int, tmp: Path) -> dict:
+def evaluate(checkpoint: str, split: str, a, seed: int, tmp: Path, data: str) -> dict:
     out = tmp / f"{Path(checkpoint).parent.name}-{Path(checkpoint).stem}-{split}-{seed}.json"
     cmd = [sys.executable, "-m", "vlncl.cli", "evaluate", "--checkpoint", checkpoint, "--split", split, "--out", str(out),
-           "--data", a.data, "--scenes", a.scenes, "--workdir", a.workdir, "--preset", a.preset, "--seed", str(seed),
+           "--data", data, "--scenes", a.scenes, "--workdir", a.workdir, "--preset", a.preset, "--seed", str(seed),
            "-q"] + (["--features", a.features] if a.features else []) + (["--threads", str(a.threads)] if a.threads else [])
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     doc = json.loads(out.read_text())
     return {"instructions": len(doc["trajectories"]), "metrics": {k: round(v, 3) for k, v in sorted(doc["metrics"].items())},
-            "sr_by_edges": by_edges(doc["trajectories"], split, a)}
+            "sr_by_edges": by_edges(doc["trajectories"], split, a, data)}
 
 
 @functools.lru_cache(maxsize=None)
@@ -52,7 +56,7 @@ def _episodes(data: str, split: str) -> dict:
     return {str(e["path_id"]): e for e in json.loads((Path(data) / f"R2R_{split}.json").read_text())}
 
 
-def by_edges(trajectories: list[dict], split: str, a) -> dict:
+def by_edges(trajectories: list[dict], split: str, a, data: str) -> dict:
     """By the reference path's number of edges: the instruction count, SR, and how the agent walked.
 
     ``moves``: the mean number of edges walked. ``first_move_closer``: the share of episodes whose first move
@@ -63,7 +67,7 @@ def by_edges(trajectories: list[dict], split: str, a) -> dict:
     """
     from vlncl.metrics import oracle_success, success
 
-    eps, acc = _episodes(a.data, split), {}
+    eps, acc = _episodes(data, split), {}
     for t in trajectories:
         e = eps[t["instr_id"].rsplit("_", 1)[0]]
         dist = _geodesic(a.scenes, e["scan"])
@@ -90,7 +94,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--full", action="append", required=True, help="a full agent's checkpoint, one per seed")
     ap.add_argument("--blind", action="append", required=True, help="the blind agent of the same seed, in the same order")
-    ap.add_argument("--data", required=True)
+    ap.add_argument("--data", action="append", required=True,
+                    help="the episodes: once for every seed, or once per --full in the same order")
     ap.add_argument("--scenes", required=True)
     ap.add_argument("--features")
     ap.add_argument("--workdir", default="vlncl-work")
@@ -103,6 +108,9 @@ def main() -> int:
     a = ap.parse_args()
     if len(a.full) != len(a.blind):
         ap.error("give one --blind per --full")
+    if len(a.data) not in (1, len(a.full)):
+        ap.error("give --data once, or once per --full")
+    datas = a.data * len(a.full) if len(a.data) == 1 else a.data
     from vlncl.errors import VlnclError
     from vlncl.io import check_own_file, read_json
 
@@ -118,7 +126,7 @@ def main() -> int:
     agents: dict = {"full": {}, "blind": {}, "random": {}}
     recipe = {}
     with tempfile.TemporaryDirectory() as d:
-        for full, blind in zip(a.full, a.blind):
+        for full, blind, data in zip(a.full, a.blind, datas):
             st = {k: torch.load(p, map_location="cpu", weights_only=True) for k, p in (("full", full), ("blind", blind))}
             seeds = {k: s["train_config"]["seed"] for k, s in st.items()}
             if seeds["full"] != seeds["blind"] or st["blind"]["train_config"].get("blind") is not True:
@@ -135,15 +143,19 @@ def main() -> int:
             for k, p in (("full", full), ("blind", blind)):
                 what = p if a.weights == "model" else str(Path(d) / f"{k}-{seed}-raw.pt")
                 agents[k][str(seed)] = {"checkpoint": str(p), "iterations": st[k]["step"],
-                                        **{sp: evaluate(what, sp, a, seed, Path(d)) for sp in SPLITS}}
-            agents["random"][str(seed)] = {sp: evaluate("random", sp, a, seed, Path(d)) for sp in SPLITS}
+                                        **({"data": data} if len(a.data) > 1 else {}),
+                                        **{sp: evaluate(what, sp, a, seed, Path(d), data) for sp in SPLITS}}
+            agents["random"][str(seed)] = {sp: evaluate("random", sp, a, seed, Path(d), data) for sp in SPLITS}
             recipe = {k: v for k, v in st["full"]["train_config"].items() if k not in ("seed", "blind")}
             print(f"seed {seed}: full {agents['full'][str(seed)]['val_unseen']['metrics']['sr']:.1f}, blind "
                   f"{agents['blind'][str(seed)]['val_unseen']['metrics']['sr']:.1f} SR on val_unseen", flush=True)
     sets = json.loads((Path(a.scenes) / "scene_set.json").read_text())
     ratios = {s: agents["full"][s]["val_unseen"]["metrics"]["sr"] / agents["blind"][s]["val_unseen"]["metrics"]["sr"]
               for s in agents["full"]}
-    doc = {"benchmark": sets["version"], "episode_version": episode_version(a.data), "preset": a.preset,
+    versions = {episode_version(x) for x in datas}
+    if len(versions) > 1:
+        raise SystemExit(f"base_agent_eval: the --data folders hold episodes of versions {sorted(versions)}")
+    doc = {"benchmark": sets["version"], "episode_version": versions.pop(), "preset": a.preset,
            "how": "python bench/base_agent_eval.py (vlncl evaluate --checkpoint {full|blind|random} --split "
                   "{val_seen,val_unseen}, every instruction)",
            "train": recipe, "weights": a.weights, "agents": agents, "full_over_blind_val_unseen": {s: round(r, 4) for s, r in ratios.items()}}
