@@ -373,7 +373,7 @@ def cmd_train_base(a: argparse.Namespace) -> int:
 def cmd_evaluate(a: argparse.Namespace) -> int:
     import json
 
-    from .agent.pipeline import build_env, prepare, write_json
+    from .agent.pipeline import build_env, check_vocabulary, prepare, write_json
     from .agent.rollout import Batcher
     from .agent.trainer import check_features, evaluate, load_checkpoint, load_navigator
     from .data.r2r import load_episodes
@@ -404,6 +404,7 @@ def cmd_evaluate(a: argparse.Namespace) -> int:
     tok = Tokenizer.load(inp.data / "vocab.txt", max_length=mcfg.max_text)
     if len(tok) != mcfg.vocab_size:
         raise VlnclError(f"{a.checkpoint}: vocabulary of {mcfg.vocab_size} words, but {inp.data}/vocab.txt has {len(tok)}")
+    check_vocabulary(a.checkpoint, inp.data)
     eps = load_episodes(inp.data / f"R2R_{a.split}.json", env.graphs)
     decisions: dict = {}
     try:

@@ -65,3 +65,36 @@ def test_train_base_bad_set(tmp_path, capsys):
     assert main(["train-base", "--preset", "tiny", "--workdir", str(wd), "--set", "model.vocab_size=3"]) == 2
     assert "--set model.vocab_size: is not a setting" in capsys.readouterr().err
     assert not wd.exists()  # nothing was built
+
+
+def test_a_vocabulary_of_the_same_size_but_other_words_is_refused(tmp_path, capsys):
+    """Two words swapped in vocab.txt: the sizes agree, the ids mean other words; evaluate and run-continual refuse,
+    from config.json's recorded sha256 or, for a config.json from before it, from the data folder it names."""
+    import shutil
+
+    wd = tmp_path / "work"
+    assert main(["train-base", "--preset", "tiny", "--workdir", str(wd), "--iterations", "1", "-q"]) == 0
+    run = wd / "runs" / "base-tiny-seed0"
+    cfg = json.loads((run / "config.json").read_text())
+    data = next((wd / "data").iterdir())
+    assert len(cfg["vocab"]) == 64
+    other = tmp_path / "swapped"
+    shutil.copytree(data, other)
+    words = (other / "vocab.txt").read_text().splitlines()
+    words[-1], words[-2] = words[-2], words[-1]
+    (other / "vocab.txt").write_text("\n".join(words) + "\n")
+    ev = ["evaluate", "--checkpoint", str(run / "model.pt"), "--split", "val_seen", "--preset", "tiny",
+          "--workdir", str(wd), "-q"]
+    for recorded in (True, False):
+        if not recorded:  # a config.json written before the field: the data folder it names is the reference
+            del cfg["vocab"]
+            (run / "config.json").write_text(json.dumps(cfg))
+        assert main([*ev, "--data", str(other), "--out", str(tmp_path / "e.json")]) == 2
+        err = capsys.readouterr().err
+        assert f"model.pt: trained with another vocabulary than {other / 'vocab.txt'}" in err, err
+        assert ("recorded in" in err) is recorded and "Traceback" not in err
+        assert not (tmp_path / "e.json").exists()
+    assert main(["run-continual", "--preset", "tiny", "--workdir", str(wd), "--base", str(run / "model.pt"),
+                 "--data", str(other), "--out", str(tmp_path / "cl"), "-q"]) == 2
+    assert "trained with another vocabulary" in capsys.readouterr().err
+    assert main([*ev, "--data", str(data), "--out", str(tmp_path / "ok.json")]) == 0  # its own vocabulary

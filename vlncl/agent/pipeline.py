@@ -185,6 +185,38 @@ def _as_built(feats: dict) -> dict:
     return feats
 
 
+def check_vocabulary(ckpt: str | Path, data: Path) -> None:
+    """Refuse ``data``'s vocabulary for checkpoint ``ckpt`` unless it is the one the checkpoint was trained with.
+
+    A word's id is its line in ``vocab.txt``: two vocabularies of the same size (episodes of another seed, say)
+    map the same ids to other words, and the model would read every instruction wrongly without an error.
+    ``config.json`` beside the checkpoint names it: its ``vocab`` (the file's sha256, written by ``train-base``
+    since the field exists) or, for an older one, the vocabulary of the ``inputs.data`` folder it names, where that
+    is still there. With neither, the callers check the size alone.
+    """
+    import hashlib
+    import json
+
+    have = Path(data) / "vocab.txt"
+    cfg = Path(ckpt).parent / "config.json"
+    try:
+        saved = json.loads(cfg.read_text()) if cfg.is_file() else {}
+    except (OSError, ValueError):
+        return  # not ours to judge: check_same_inputs names a config.json it cannot read
+    if not isinstance(saved, dict):
+        return
+    want, where = saved.get("vocab"), f"recorded in {cfg}"
+    if not isinstance(want, str):
+        old = saved.get("inputs", {}).get("data") if isinstance(saved.get("inputs"), dict) else None
+        was = Path(old) / "vocab.txt" if isinstance(old, str) else None
+        if was is None or not was.is_file() or was.resolve() == have.resolve():
+            return
+        want, where = hashlib.sha256(was.read_bytes()).hexdigest(), f"{was}, which {cfg} names"
+    if have.is_file() and hashlib.sha256(have.read_bytes()).hexdigest() != want:
+        raise VlnclError(f"{ckpt}: trained with another vocabulary than {have} ({where}): its word ids would mean "
+                         "other words; use the episodes it was trained with (--data)")
+
+
 def input_identity(inp: Inputs, episode_files: tuple[str, ...] = ("R2R_train.json",), obs=None) -> dict:
     """What the inputs are, wherever they live: so a work folder can be moved or copied and still be recognised.
 
@@ -330,8 +362,11 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
     import os
 
     if os.environ.get("RANK", "0") == "0":  # under torchrun only rank 0 writes
+        import hashlib
+
         write_json(out.parent / "config.json", {"train": json.loads(json.dumps(asdict(tcfg))), "model": asdict(mcfg),
                                                  "inputs": resolved(inp), "identity": input_identity(inp, obs=env.obs),
+                                                 "vocab": hashlib.sha256((inp.data / "vocab.txt").read_bytes()).hexdigest(),
                                                  "preset": preset})
     try:
         from ..data.episodes import episode_version

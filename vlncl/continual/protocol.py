@@ -210,6 +210,9 @@ class Run:
         if len(self.tok) != self.mcfg.vocab_size:
             raise VlnclError(f"{self.base}: made for a vocabulary of {self.mcfg.vocab_size} words, "
                              f"but {inp.data / 'vocab.txt'} has {len(self.tok)}; use the episodes it was trained with")
+        from ..agent.pipeline import check_vocabulary
+
+        check_vocabulary(self.base, inp.data)
         if self.env.obs.dim and self.env.obs.dim != self.mcfg.feat_dim:
             raise VlnclError(f"{self.base}: made for {self.mcfg.feat_dim}-d image features, "
                              f"but {inp.features} holds {self.env.obs.dim}-d ones")
