@@ -120,7 +120,8 @@ def test_dual_sr_at_beta_one_is_its_inner_loop_to_the_last_digit(folder):
 BASE_AGENT = ["results/base-agent/default-v5-e5.json", "results/base-agent/default-v6-e5.json",
               "results/base-agent/default-v7-e5.json", "results/base-agent/default-v5-e5-cosine.json",
               "results/base-agent/default-v5-e5-ema0.995.json", "results/base-agent/default-v5-e5-ema0.995-goal1-raw.json",
-              "results/base-agent/default-v5-e5-ema0.995-goal1-seeds01-raw.json"]
+              "results/base-agent/default-v5-e5-ema0.995-goal1-seeds01-raw.json",
+              "results/base-agent/default-v5-e5-ema0.995-goal1-here-raw.json"]
 
 
 @pytest.mark.parametrize("path", BASE_AGENT)
