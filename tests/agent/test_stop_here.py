@@ -29,8 +29,8 @@ def test_the_current_slot_is_here_also_after_a_jump_back(cl_inputs):
     seen = []
     collate = batcher.collate
 
-    def spy(decs, attributes=False):
-        out = collate(decs, attributes)
+    def spy(decs, attributes=False, here=False):
+        out = collate(decs, attributes, here)
         seen.append((decs, out["hist_here"]))
         return out
 
@@ -71,7 +71,7 @@ def test_the_stop_reads_the_current_node_and_nothing_else_changes(cl_inputs):
             out, C, H = run.forward(decs)
             p = calls[-1]
             assert H == 2 and ("hist_here" in p) is on
-            assert batcher.collate(decs)["hist_here"].tolist() == [1] * len(decs)
+            assert batcher.collate(decs, here=True)["hist_here"].tolist() == [1] * len(decs)
             moved = decide(text, {**p, "hist_here": torch.zeros(len(decs), dtype=torch.long)})  # the start instead
         stop, other = out["logits"][:, 0], out["logits"][:, 1:]
         assert (not torch.allclose(stop, moved["logits"][:, 0])) if on else torch.equal(stop, moved["logits"][:, 0])

@@ -194,8 +194,9 @@ def check_vocabulary(ckpt: str | Path, data: Path) -> None:
     since the field exists) or, for an older one, the vocabulary of the ``inputs.data`` folder it names, where that
     is still there. With neither, the callers check the size alone.
     """
-    import hashlib
     import json
+
+    from ..features.encoders import file_sha256
 
     have = Path(data) / "vocab.txt"
     cfg = Path(ckpt).parent / "config.json"
@@ -211,8 +212,8 @@ def check_vocabulary(ckpt: str | Path, data: Path) -> None:
         was = Path(old) / "vocab.txt" if isinstance(old, str) else None
         if was is None or not was.is_file() or was.resolve() == have.resolve():
             return
-        want, where = hashlib.sha256(was.read_bytes()).hexdigest(), f"{was}, which {cfg} names"
-    if have.is_file() and hashlib.sha256(have.read_bytes()).hexdigest() != want:
+        want, where = file_sha256(was, 64), f"{was}, which {cfg} names"
+    if have.is_file() and file_sha256(have, 64) != want:
         raise VlnclError(f"{ckpt}: trained with another vocabulary than {have} ({where}): its word ids would mean "
                          "other words; use the episodes it was trained with (--data)")
 
@@ -362,11 +363,11 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
     import os
 
     if os.environ.get("RANK", "0") == "0":  # under torchrun only rank 0 writes
-        import hashlib
+        from ..features.encoders import file_sha256
 
         write_json(out.parent / "config.json", {"train": json.loads(json.dumps(asdict(tcfg))), "model": asdict(mcfg),
                                                  "inputs": resolved(inp), "identity": input_identity(inp, obs=env.obs),
-                                                 "vocab": hashlib.sha256((inp.data / "vocab.txt").read_bytes()).hexdigest(),
+                                                 "vocab": file_sha256(inp.data / "vocab.txt", 64),
                                                  "preset": preset})
     try:
         from ..data.episodes import episode_version

@@ -163,9 +163,10 @@ class Batcher:
             dec.hist_teacher = history_teacher(dec.hist, dist, goal)
         return dec
 
-    def collate(self, decs: list[Decision], attributes: bool = False) -> dict:
+    def collate(self, decs: list[Decision], attributes: bool = False, here: bool = False) -> dict:
         """Pad decisions into arrays (numpy): the candidates as view indices, the history as record indices (-1 = padding);
-        with ``attributes``, also ``cand_attr`` (N, C, A), the candidates' targets of the candidate-attribute loss."""
+        with ``attributes``, also ``cand_attr`` (N, C, A), the candidates' targets of the candidate-attribute loss; with
+        ``here``, also ``hist_here`` (N,), each decision's current history slot (``ModelConfig.stop_here``)."""
         N = len(decs)
         C = max(1, max(len(d.cands) for d in decs))
         H = max(len(d.hist) for d in decs)
@@ -199,8 +200,9 @@ class Batcher:
         vang = np.stack([np.sin(vh), np.cos(vh), np.sin(ve), np.cos(ve)], axis=-1).astype(np.float32)
         out = {"view_angles": vang, "cand_view": cv, "cand_angles": ca,
                "cand_mask": cm, "hist_rec": hr, "hist_angles": ha, "hist_steps": hs, "hist_xy": hxy, "hist_mask": hm,
-               "hist_adj": hadj, "hist_action_mask": ham, "rows": np.array([d.agent for d in decs], np.int64),
-               "hist_here": np.array([d.hist.index(d.viewpoint) for d in decs], np.int64)}
+               "hist_adj": hadj, "hist_action_mask": ham, "rows": np.array([d.agent for d in decs], np.int64)}
+        if here:
+            out["hist_here"] = np.array([d.hist.index(d.viewpoint) for d in decs], np.int64)
         if attributes:
             A = len(next(iter(self.attributes.values())))
             cat = np.zeros((N, C, A), np.float32)
@@ -285,7 +287,7 @@ class _Rollout:
 
     def forward(self, decs: list[Decision]) -> tuple[dict, int, int]:
         """Score a list of decisions in one call of the model; returns (outputs, C, H)."""
-        a = self.batcher.collate(decs, self.attributes)
+        a = self.batcher.collate(decs, self.attributes, self.model.cfg.stop_here)
         t = lambda x: torch.from_numpy(x).to(self.dev)  # noqa: E731
         rows = t(a["rows"])
         m = self.model
@@ -302,7 +304,7 @@ class _Rollout:
         parts = {"rows": None if same else rows, "view_img": view_img, "cand_img": cand_img, "hist_img": hist_img,
                  **{k: t(a[k]) for k in ("view_angles", "cand_angles", "cand_mask", "hist_angles", "hist_steps", "hist_xy",
                                          "hist_mask", "hist_adj", "hist_action_mask")},
-                 **({"hist_here": t(a["hist_here"])} if m.cfg.stop_here else {}),
+                 **({"hist_here": t(a["hist_here"])} if "hist_here" in a else {}),
                  **({"goal_attr": True} if self.goal else {})}
         out = m.decide(self.text, parts)
         if torch.isnan(out["logits"]).any():
