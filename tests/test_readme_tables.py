@@ -121,7 +121,9 @@ BASE_AGENT = ["results/base-agent/default-v5-e5.json", "results/base-agent/defau
               "results/base-agent/default-v7-e5.json", "results/base-agent/default-v5-e5-cosine.json",
               "results/base-agent/default-v5-e5-ema0.995.json", "results/base-agent/default-v5-e5-ema0.995-goal1-raw.json",
               "results/base-agent/default-v5-e5-ema0.995-goal1-seeds01-raw.json",
-              "results/base-agent/default-v5-e5-ema0.995-goal1-here-raw.json"]
+              "results/base-agent/default-v5-e5-ema0.995-goal1-here-raw.json",
+              "results/base-agent/default-v5-e5-ema0.995-goal1-here-seeds01-raw.json",
+              "results/base-agent/default-v5-e5-ema0.995-goal1-here-seeds01.json"]
 
 
 @pytest.mark.parametrize("path", BASE_AGENT)
@@ -239,3 +241,43 @@ def test_the_readme_weight_average_tables_are_the_committed_evaluations(header, 
         assert rows[row] == want, (row, rows[row], want)
     ratios = [f"{d['full_over_blind_val_unseen']['0']:.2f}x" for d in docs]
     assert rows["full over blind"] == ratios
+
+
+# The README's seed-by-seed table of stop_here against the goal loss alone: each cell is val_unseen SR (val_seen SR)
+# of one seed in one committed evaluation, and the last row the ratio of the seeds' mean SRs.
+PAIRED_TABLE = ("| val_unseen SR (val_seen), 1800 iterations | goal loss, raw | goal loss + stop_here, raw | goal loss, average "
+                "| goal loss + stop_here, average |")
+PAIRED_FILES = ["default-v5-e5-ema0.995-goal1-seeds01-raw", "default-v5-e5-ema0.995-goal1-here-seeds01-raw",
+                "default-v5-e5-ema0.995-goal1-seeds01", "default-v5-e5-ema0.995-goal1-here-seeds01"]
+
+
+def test_the_readme_stop_here_table_is_the_committed_evaluations():
+    import json
+
+    lines = (ROOT / "README.md").read_text().splitlines()
+    i = lines.index(PAIRED_TABLE) + 2
+    rows = {}
+    while lines[i].startswith("|"):
+        cells = [c.strip() for c in lines[i].strip("|").split("|")]
+        rows[cells[0]] = cells[1:]
+        i += 1
+    docs = [json.loads((ROOT / f"results/base-agent/{f}.json").read_text()) for f in PAIRED_FILES]
+    assert [d["weights"] for d in docs] == ["train_model", "train_model", "model", "model"]
+    seeds = sorted(docs[0]["agents"]["full"])
+    assert seeds == ["0", "1"] and all(sorted(d["agents"]["full"]) == seeds for d in docs)
+    for d in docs:  # paired: each seed of each file on that seed's own episodes
+        for s in seeds:
+            assert d["agents"]["full"][s]["data"].endswith(f"-seed{s}-e5") and d["agents"]["full"][s]["iterations"] == 1800
+
+    def sr(d, agent, s, split="val_unseen"):
+        return d["agents"][agent][s][split]["metrics"]["sr"]
+
+    want = {}
+    for agent, name in (("full", "full agent"), ("blind", "instruction-blind agent")):
+        for s in seeds:
+            want[f"{name}, seed {s}"] = [f"{sr(d, agent, s):.1f} ({sr(d, agent, s, 'val_seen'):.1f})" for d in docs]
+    for s in seeds:
+        want[f"full over blind, seed {s}"] = [f"{d['full_over_blind_val_unseen'][s]:.2f}x" for d in docs]
+    want["full over blind, mean SR of the seeds"] = [
+        f"{sum(sr(d, 'full', s) for s in seeds) / sum(sr(d, 'blind', s) for s in seeds):.2f}x" for d in docs]
+    assert rows == want
