@@ -123,7 +123,9 @@ BASE_AGENT = ["results/base-agent/default-v5-e5.json", "results/base-agent/defau
               "results/base-agent/default-v5-e5-ema0.995-goal1-seeds01-raw.json",
               "results/base-agent/default-v5-e5-ema0.995-goal1-here-raw.json",
               "results/base-agent/default-v5-e5-ema0.995-goal1-here-seeds01-raw.json",
-              "results/base-agent/default-v5-e5-ema0.995-goal1-here-seeds01.json"]
+              "results/base-agent/default-v5-e5-ema0.995-goal1-here-seeds01.json",
+              "results/base-agent/default-v5-e5-ema0.995-goal1-here-seeds012-raw.json",
+              "results/base-agent/default-v5-e5-ema0.995-goal1-here-seeds012.json"]
 
 
 @pytest.mark.parametrize("path", BASE_AGENT)
