@@ -227,13 +227,7 @@ GOAL_FILES = ["default-v5-e5-ema0.995-raw", "default-v5-e5-ema0.995", "default-v
 def test_the_readme_weight_average_tables_are_the_committed_evaluations(header, files, iterations):
     import json
 
-    lines = (ROOT / "README.md").read_text().splitlines()
-    i = lines.index(header) + 2
-    rows = {}
-    while lines[i].startswith("|"):
-        cells = [c.strip().replace("*", "") for c in lines[i].strip("|").split("|")]
-        rows[cells[0]] = cells[1:]
-        i += 1
+    rows = {r[0]: r[1:] for r in _table(header)}
     docs = [json.loads((ROOT / f"results/base-agent/{f}.json").read_text()) for f in files]
     assert [d["weights"] for d in docs] == ["train_model", "model", "train_model", "model"]
     assert [d["agents"]["full"]["0"]["iterations"] for d in docs] == iterations
@@ -256,13 +250,7 @@ PAIRED_FILES = ["default-v5-e5-ema0.995-goal1-seeds01-raw", "default-v5-e5-ema0.
 def test_the_readme_stop_here_table_is_the_committed_evaluations():
     import json
 
-    lines = (ROOT / "README.md").read_text().splitlines()
-    i = lines.index(PAIRED_TABLE) + 2
-    rows = {}
-    while lines[i].startswith("|"):
-        cells = [c.strip() for c in lines[i].strip("|").split("|")]
-        rows[cells[0]] = cells[1:]
-        i += 1
+    rows = {r[0]: r[1:] for r in _table(PAIRED_TABLE)}
     docs = [json.loads((ROOT / f"results/base-agent/{f}.json").read_text()) for f in PAIRED_FILES]
     assert [d["weights"] for d in docs] == ["train_model", "train_model", "model", "model"]
     seeds = sorted(docs[0]["agents"]["full"])
