@@ -59,6 +59,9 @@ class ModelConfig:
     # neighbour is where the instruction leads is also evidence about here. Off: the stop is the global token's
     # alone, as in the frozen benchmark's base agent. No weights of its own.
     stop_here: bool = False
+    # A progress monitor (the Self-Monitoring agent, Ma et al. 2019): a head on the global token that
+    # estimates how much of the way to the goal has been walked. Set by the run from weights.progress, not by hand.
+    progress_monitor: bool = False
 
 
 def config_problems(cfg: ModelConfig, max_actions: int | None = None) -> list[str]:
@@ -248,6 +251,8 @@ class Navigator(nn.Module):
         self.target_head = nn.Sequential(nn.Linear(h, h), nn.GELU(), nn.Linear(h, 1))
         if cfg.attr_dim:  # only then: checkpoints of models without it keep loading strictly
             self.attr_head = nn.Linear(h, cfg.attr_dim)
+        if cfg.progress_monitor:  # made last, so that every other weight draws the initial values it draws without it
+            self.progress_head = nn.Linear(h, 1)
         self.register_buffer("grid", grid_centres(cfg), persistent=False)
 
     def feature_mask(self, batch: int, generator: torch.Generator | None = None) -> torch.Tensor | None:
@@ -325,7 +330,8 @@ class Navigator(nn.Module):
             ``hist_scores`` (N, H): the visited nodes' scores before the action mask (for the history teacher);
             ``target_logits`` (N, grid*grid);
             ``attr_logits`` (N, C, attr_dim), when the model has the candidate-attribute head;
-            ``goal_attr_logits`` (N, attr_dim), the same head on the global token, when ``p["goal_attr"]``.
+            ``goal_attr_logits`` (N, attr_dim), the same head on the global token, when ``p["goal_attr"]``;
+            ``progress`` (N,) in (-1, 1), the progress monitor's estimate, when the model has it.
         """
         t = text.take(p.get("rows"))
         N = t.sent.shape[0]
@@ -366,4 +372,6 @@ class Navigator(nn.Module):
             out["attr_logits"] = self.attr_head(cand_tok)
             if p.get("goal_attr"):  # the goal-attribute loss: what the global token expects the goal to show
                 out["goal_attr_logits"] = self.attr_head(g)
+        if self.cfg.progress_monitor:
+            out["progress"] = torch.tanh(self.progress_head(g)).squeeze(-1)
         return out

@@ -23,7 +23,11 @@ paper is silent are marked):
   visited node nearest the goal (our reading of "history teacher": it teaches
   which node of the history to return to);
 * T, the target loss: cross-entropy of the 5 x 5 target grid toward the cell
-  nearest the goal's position relative to the start.
+  nearest the goal's position relative to the start;
+* P, the progress monitor (optional; the Self-Monitoring agent, Ma et al. 2019):
+  the squared error of the global token's estimate of the progress made,
+  1 - d(here, goal) / d(start, goal) in geodesic metres, at every
+  teacher-forced step.
 """
 
 from __future__ import annotations
@@ -45,7 +49,7 @@ ANGLE = math.pi / 6
 @dataclass
 class LossWeights:
     """L = il * IL + rl * RL + ht * HT + target * T (+ attr * A, the candidate-attribute auxiliary loss,
-    + goal * G, the goal-attribute auxiliary loss)."""
+    + goal * G, the goal-attribute auxiliary loss, + progress * P, the progress monitor)."""
 
     il: float = 1.0
     rl: float = 0.5
@@ -56,6 +60,10 @@ class LossWeights:
     # the candidates' (so the global token and the candidate tokens meet in one attribute space). Only the
     # instruction says where the goal is: the instruction-blind agent can learn no more than the prior.
     goal: float = 0.0
+    # > 0: the progress monitor (Ma et al. 2019): from the global token at every teacher-forced step, estimate
+    # 1 - d(here, goal) / d(start, goal). The instruction says how long the way is; the instruction-blind agent
+    # knows only how far it has come.
+    progress: float = 0.0
 
 
 @dataclass
@@ -260,10 +268,11 @@ class _Rollout:
     """The model side of one rollout: the instruction encoded once, the panoramas projected once, the losses."""
 
     def __init__(self, model, batcher: Batcher, states, text, fmask, frames, goals, dists, teach: bool, memo: dict | None,
-                 attributes: bool = False, goal: bool = False):
+                 attributes: bool = False, goal: bool = False, progress: bool = False):
         self.model, self.batcher, self.states, self.text, self.fmask = model, batcher, states, text, fmask
         self.attributes = attributes  # score the candidate-attribute loss
         self.goal = goal  # score the goal-attribute loss
+        self.progress = progress  # score the progress monitor
         self.memo = memo if fmask is None else None
         self.frames, self.goals, self.dists, self.teach = frames, goals, dists, teach
         self.B = len(states)
@@ -313,6 +322,8 @@ class _Rollout:
             out["cand_attr"], out["cand_mask"] = t(a["cand_attr"]), parts["cand_mask"]
         if self.goal:
             out["goal_attr"] = t(np.stack([self.batcher.attribute_target(d.scan, self.goals[d.agent]) for d in decs]))
+        if self.progress:
+            out["progress_target"] = t(np.array([self.progress_target(d) for d in decs], np.float32))
         return out, a["cand_mask"].shape[1], a["hist_mask"].shape[1]
 
     def images(self, decs: list[Decision], rows: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
@@ -337,6 +348,12 @@ class _Rollout:
                 self.memo[k] = (views[i], panos[i])
         return torch.stack([self.memo[k][0] for k in keys]), torch.stack([self.memo[k][1] for k in keys])
 
+    def progress_target(self, d: Decision) -> float:
+        """1 - d(here, goal) / d(start, goal): 0 at the start, 1 at the goal (negative further away than the start)."""
+        dist, goal = self.dists[d.scan], self.goals[d.agent]
+        whole = dist(self.states[d.agent].trajectory[0], goal)
+        return 1.0 - dist(d.viewpoint, goal) / whole if whole > 0 else 1.0
+
     def teacher_targets(self, decs: list[Decision], C: int) -> torch.Tensor:
         """The teacher's action of each decision, in the padded layout [stop, C candidates, history]."""
         return torch.tensor([d.teacher if d.teacher <= len(d.cands) else 1 + C + (d.teacher - 1 - len(d.cands))
@@ -345,7 +362,8 @@ class _Rollout:
     def losses(self, out: dict, decs: list[Decision], C: int, cells: torch.Tensor) -> tuple:
         """Per decision: cross-entropy to the teacher, to the history teacher, and to the target cell; the
         candidate-attribute loss (binary cross-entropy over the real candidates' attributes; zeros without it);
-        and the goal-attribute loss (binary cross-entropy of the goal's attributes; zeros without it)."""
+        the goal-attribute loss (binary cross-entropy of the goal's attributes; zeros without it); and the progress
+        monitor's squared error (zeros without it)."""
         rows = torch.tensor([d.agent for d in decs], device=self.dev)
         ce = F.cross_entropy(out["logits"], self.teacher_targets(decs, C), reduction="none")
         hce = F.cross_entropy(out["hist_scores"], torch.tensor([d.hist_teacher for d in decs], device=self.dev), reduction="none")
@@ -360,7 +378,11 @@ class _Rollout:
             gce = F.binary_cross_entropy_with_logits(out["goal_attr_logits"], out["goal_attr"], reduction="none").mean(-1)
         else:
             gce = torch.zeros_like(ce)
-        return ce, hce, tce, ace, gce
+        if "progress" in out and "progress_target" in out:
+            pse = (out["progress"] - out["progress_target"]) ** 2
+        else:
+            pse = torch.zeros_like(ce)
+        return ce, hce, tce, ace, gce, pse
 
     def step_logits(self, out: dict, decs: list[Decision], C: int, H: int) -> list:
         """Per step: the (B, 1 + C + H) logits (rows of finished agents at the minimum), action keys, active flags."""
@@ -455,7 +477,8 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
     # teacher-forced rollout's (the reference path's candidates), as IL is.
     aux = mode == "teacher" and w.attr > 0 and batcher.attributes is not None
     goal_aux = mode == "teacher" and w.goal > 0 and batcher.attributes is not None
-    run = _Rollout(model, batcher, states, text, fmask, frames, goals, dists, teach, memo, aux, goal_aux)
+    prog_aux = mode == "teacher" and w.progress > 0 and getattr(model.cfg, "progress_monitor", False)
+    run = _Rollout(model, batcher, states, text, fmask, frames, goals, dists, teach, memo, aux, goal_aux, prog_aux)
     cells = None
     if teach:
         cells, grid = [], model.grid.cpu()
@@ -463,7 +486,7 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
             pos = batcher.position
             cells.append(target_cell(grid, pos(s.scan, s.trajectory[0])[:2], pos(s.scan, goals[b])[:2], heading=frames[b]))
         cells = torch.tensor(cells, device=dev)
-    per_rec: list[tuple] = []  # (ce, hce, tce, ace, gce, decisions) per model call
+    per_rec: list[tuple] = []  # (ce, hce, tce, ace, gce, pse, decisions) per model call
     logps, rewards, alive, steps_out = [], [], [], []
     if mode == "teacher":
         decs: list[Decision] = []
@@ -526,16 +549,17 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
         return result
     zero = torch.zeros((), device=dev)
     if per_rec:
-        ce, hce, tce, ace, gce = (torch.cat([r[i] for r in per_rec]) for i in range(5))
-        decs_all = [d for r in per_rec for d in r[5]]
+        ce, hce, tce, ace, gce, pse = (torch.cat([r[i] for r in per_rec]) for i in range(6))
+        decs_all = [d for r in per_rec for d in r[6]]
         steps = torch.tensor([d.step for d in decs_all], device=dev)
         agents = torch.tensor([d.agent for d in decs_all], device=dev)
         IL, HT, T, A = (_per_step_mean(x, steps) for x in (ce, hce, tce, ace))
         G = _per_step_mean(gce, steps) if goal_aux else zero
+        P = _per_step_mean(pse, steps) if prog_aux else zero
         ce_sum = torch.zeros(B, device=dev).index_add_(0, agents, ce.detach())
         ce_n = torch.zeros(B, device=dev).index_add_(0, agents, torch.ones_like(ce))
     else:
-        IL = HT = T = A = G = zero
+        IL = HT = T = A = G = P = zero
         ce_sum = ce_n = torch.zeros(B, device=dev)
     result["episode_ce"] = (ce_sum / ce_n.clamp(min=1)).cpu()
     if mode == "sample" and logps:
@@ -555,10 +579,12 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
         result["loss"] = w.rl * IL + w.ht * HT + w.target * T
     else:
         result["losses"] = {"il": IL, "ht": HT, "target": T, **({"attr": A} if aux else {}),
-                            **({"goal": G} if goal_aux else {})}
+                            **({"goal": G} if goal_aux else {}), **({"progress": P} if prog_aux else {})}
         result["loss"] = w.il * IL + w.ht * HT + w.target * T
         if aux:
             result["loss"] = result["loss"] + w.attr * A
         if goal_aux:
             result["loss"] = result["loss"] + w.goal * G
+        if prog_aux:
+            result["loss"] = result["loss"] + w.progress * P
     return result
