@@ -363,7 +363,7 @@ class _Rollout:
         """Per decision: cross-entropy to the teacher, to the history teacher, and to the target cell; the
         candidate-attribute loss (binary cross-entropy over the real candidates' attributes; zeros without it);
         the goal-attribute loss (binary cross-entropy of the goal's attributes; zeros without it); and the progress
-        monitor's squared error (zeros without it)."""
+        monitor's squared error (None without it)."""
         rows = torch.tensor([d.agent for d in decs], device=self.dev)
         ce = F.cross_entropy(out["logits"], self.teacher_targets(decs, C), reduction="none")
         hce = F.cross_entropy(out["hist_scores"], torch.tensor([d.hist_teacher for d in decs], device=self.dev), reduction="none")
@@ -378,10 +378,7 @@ class _Rollout:
             gce = F.binary_cross_entropy_with_logits(out["goal_attr_logits"], out["goal_attr"], reduction="none").mean(-1)
         else:
             gce = torch.zeros_like(ce)
-        if "progress" in out and "progress_target" in out:
-            pse = (out["progress"] - out["progress_target"]) ** 2
-        else:
-            pse = torch.zeros_like(ce)
+        pse = (out["progress"] - out["progress_target"]) ** 2 if "progress_target" in out else None
         return ce, hce, tce, ace, gce, pse
 
     def step_logits(self, out: dict, decs: list[Decision], C: int, H: int) -> list:
@@ -549,13 +546,13 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
         return result
     zero = torch.zeros((), device=dev)
     if per_rec:
-        ce, hce, tce, ace, gce, pse = (torch.cat([r[i] for r in per_rec]) for i in range(6))
+        ce, hce, tce, ace, gce = (torch.cat([r[i] for r in per_rec]) for i in range(5))
         decs_all = [d for r in per_rec for d in r[6]]
         steps = torch.tensor([d.step for d in decs_all], device=dev)
         agents = torch.tensor([d.agent for d in decs_all], device=dev)
         IL, HT, T, A = (_per_step_mean(x, steps) for x in (ce, hce, tce, ace))
         G = _per_step_mean(gce, steps) if goal_aux else zero
-        P = _per_step_mean(pse, steps) if prog_aux else zero
+        P = _per_step_mean(torch.cat([r[5] for r in per_rec]), steps) if prog_aux else zero
         ce_sum = torch.zeros(B, device=dev).index_add_(0, agents, ce.detach())
         ce_n = torch.zeros(B, device=dev).index_add_(0, agents, torch.ones_like(ce))
     else:
