@@ -178,3 +178,18 @@ def test_make_demo_reads_the_folder_build_scenes_writes():
     folders = dict(re.findall(r"^(\w+) := \$\(WORKDIR\)/scenes/(\S+)$", make, re.M))
     read = {folders.get(v, v) for v in re.findall(r"--scenes \$\((\w+)\)", demo)}
     assert read == {default_scene_dir("W", "default", None).name}
+
+
+def test_make_episodes_train_instructions_names_its_folder_and_checks_its_number(tiny_dir, tmp_path, capsys):
+    import json
+
+    rc = main(["make-episodes", "--scenes", str(tiny_dir), "--preset", "tiny", "--workdir", str(tmp_path),
+               "--train-instructions", "4", "-q"])
+    out = tmp_path / "data" / f"{tiny_dir.name}-tiny-seed0-ti4"
+    assert rc == 0 and f"wrote {out}" in capsys.readouterr().out
+    assert {len(e["instructions"]) for e in json.loads((out / "R2R_train.json").read_text())} <= {3, 4}
+    for bad in ("0", "21", "four"):
+        with pytest.raises(SystemExit) as e:
+            main(["make-episodes", "--scenes", str(tiny_dir), "--train-instructions", bad])
+        assert e.value.code == 2
+        assert "--train-instructions: expected a whole number" in capsys.readouterr().err

@@ -314,7 +314,10 @@ def cmd_make_episodes(a: argparse.Namespace) -> int:
             setattr(cfg, name, getattr(a, name))
     if a.episode_version is not None:
         cfg.version = a.episode_version
-    out = Path(a.out) if a.out else data_path(a.workdir, Path(scenes).name, a.preset, a.seed, cfg.version)
+    if a.train_instructions is not None:
+        cfg.train_instructions_per_path = a.train_instructions
+    out = Path(a.out) if a.out else data_path(a.workdir, Path(scenes).name, a.preset, a.seed, cfg.version,
+                                              cfg.train_instructions_per_path)
     make_episodes(scenes, out, cfg, progress=not a.quiet)
     print(f"wrote {out}")
     return 0
@@ -778,6 +781,9 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--train-per-scene", type=count(1), help="train paths per seen scene (default 60; tiny 30)")
     e.add_argument("--val-seen-per-scene", type=count(1), help="val_seen paths per seen scene (default 12; tiny 8)")
     e.add_argument("--unseen-per-scene", type=count(1), help="paths per val_unseen / test_unseen scene (default 40; tiny 20)")
+    e.add_argument("--train-instructions", type=count(1, 20), help="instructions per train path (default 3, as for "
+                   "val and test): more is instruction augmentation, more true paraphrases of the same train paths; "
+                   "every val and test episode stays the same; the default folder ends in -ti<N>")
     e.add_argument("--episode-version", type=int, choices=(1, 2, 3, 4, 5), help="the instruction generator (default: the "
                    "preset's: 5 for default and paper, 1 for tiny): 1 (the first), 2 (colours and materials, unique references, relations, ordinals, distances; see "
                    "README 'Episodes'), 3 (version 2's claims in a larger vocabulary), 4 (version 3 with room shapes, "

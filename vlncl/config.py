@@ -62,14 +62,15 @@ def scenes_for(preset: Preset, workdir: str | Path, progress: bool = True, built
     return out
 
 
-def data_path(workdir: str | Path, scenes_name: str, preset: str, seed: int, version: int | None = None) -> Path:
+def data_path(workdir: str | Path, scenes_name: str, preset: str, seed: int, version: int | None = None,
+              train_instructions: int = 0) -> Path:
     """Default episode folder, keyed by the scene set, the preset, the seed and the episode version (default: the
-    preset's).
+    preset's), and ``-ti<N>`` for N instructions per train path where that is set.
 
     Version 1 episodes keep the unversioned name they had before episodes were versioned.
     """
     version = get_preset(preset).episode_version if version is None else version
-    tag = "" if version == 1 else f"-e{version}"
+    tag = ("" if version == 1 else f"-e{version}") + (f"-ti{train_instructions}" if train_instructions else "")
     return Path(workdir) / "data" / f"{scenes_name}-{preset}-seed{seed}{tag}"
 
 

@@ -137,3 +137,25 @@ def test_truth_check_catches_false_claims(tiny_data, tiny_dir):
                 _check_episode(bad, scene_of(e), *ph)
             caught["text"] += 1
     assert all(caught.values()), caught
+
+
+def test_more_train_instructions_change_train_only_and_stay_true(tiny_data, tiny_dir, tmp_path):
+    """--train-instructions N (instruction augmentation): every val and test episode is byte for byte the default
+    folder's, train keeps its paths and ids with N different instructions each, and every one of them is true."""
+    cfg = EpisodeConfig.for_preset("tiny")
+    cfg.train_instructions_per_path = 6
+    aug = make_episodes(tiny_dir, tmp_path / "aug", cfg, progress=False)
+    for sp in SPLITS:
+        if sp != "train":
+            assert (aug / f"R2R_{sp}.json").read_bytes() == (tiny_data / f"R2R_{sp}.json").read_bytes(), sp
+    old, new = _load(tiny_data, "train"), _load(aug, "train")
+    assert [(e["path_id"], e["scan"], e["path"]) for e in new] == [(e["path_id"], e["scan"], e["path"]) for e in old]
+    counts = [len(set(e["instructions"])) for e in new]
+    assert all(len(e["instructions"]) == n for e, n in zip(new, counts))  # different from each other
+    assert min(counts) >= 3 and np.mean(counts) > 5.5, np.bincount(counts)
+    ph = _phrases()
+    n = sum(_check_episode(e, json.loads((tiny_dir / e["scan"] / "scene.json").read_text()), *ph) for e in new)
+    assert n > 2 * sum(_check_episode(e, json.loads((tiny_dir / e["scan"] / "scene.json").read_text()), *ph) for e in old)
+    rec = json.loads((aug / "episodes.json").read_text())["config"]
+    assert rec["train_instructions_per_path"] == 6
+    assert "train_instructions_per_path" not in json.loads((tiny_data / "episodes.json").read_text())["config"]

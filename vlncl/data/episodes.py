@@ -50,6 +50,11 @@ class EpisodeConfig:
     min_length: float = 5.0  # metres
     max_length: float = 20.0
     instructions_per_path: int = 3
+    # Instructions per train path (0: instructions_per_path). More is instruction augmentation, as a speaker model
+    # gives a follower (Fried et al. 2018), but every one provably true: the same paths, more paraphrases.
+    # Each scene draws its val_seen episodes before its train ones, from its own random stream, so every val and
+    # test episode is the same whatever this is; only train's headings and instructions change.
+    train_instructions_per_path: int = 0
     max_instruction_length: int = 80  # tokenizer max length, ids
     seed: int = 0
     version: int = EPISODE_VERSION  # the instruction generator (EPISODE_VERSIONS)
@@ -194,14 +199,16 @@ def make_episodes(scenes_dir: str | Path, out: str | Path, cfg: EpisodeConfig | 
             raise VlnclError(f"{manifest}: scene {scan} has no split assignment")
         for sp, paths in parts.items():
             for p in paths:
-                data[sp].append(make_episode(scan, p, graph, idx, rng, path_id, cfg.instructions_per_path, attrs,
-                                             version=cfg.version))
+                n = cfg.train_instructions_per_path if sp == "train" and cfg.train_instructions_per_path else cfg.instructions_per_path
+                data[sp].append(make_episode(scan, p, graph, idx, rng, path_id, n, attrs, version=cfg.version))
                 path_id += 1
     tok = Tokenizer.build([t for e in data["train"] for t in e["instructions"]], max_length=cfg.max_instruction_length)
     with staging_dir(out) as tmp:
         for sp in SPLITS:
             atomic_write_json(tmp / f"R2R_{sp}.json", data[sp])
         tok.save(tmp / "vocab.txt")
-        atomic_write_json(tmp / "episodes.json", {"config": {k: v for k, v in asdict(cfg).items() if k != "version"}, "scene_set": info["version"], "scenes": str(scenes_dir),
+        # train_instructions_per_path is recorded only when set, so a folder of the default config keeps its bytes.
+        conf = {k: v for k, v in asdict(cfg).items() if k != "version" and not (k == "train_instructions_per_path" and not v)}
+        atomic_write_json(tmp / "episodes.json", {"config": conf, "scene_set": info["version"], "scenes": str(scenes_dir),
                                                   "episode_version": cfg.version})
     return out
