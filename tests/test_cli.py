@@ -180,6 +180,23 @@ def test_make_demo_reads_the_folder_build_scenes_writes():
     assert read == {default_scene_dir("W", "default", None).name}
 
 
+def test_make_episodes_other_path_counts_name_their_folder_and_leave_the_default_one(tiny_dir, tmp_path, capsys):
+    import json
+
+    base = ["make-episodes", "--scenes", str(tiny_dir), "--preset", "tiny", "--workdir", str(tmp_path), "-q"]
+    default = tmp_path / "data" / f"{tiny_dir.name}-tiny-seed0"
+    assert main(base) == 0
+    before = {p.name: p.read_bytes() for p in default.iterdir()}
+    # the preset's own count (tiny: 30 train paths per seen scene) is the default folder; others get their tags
+    assert main(base + ["--train-per-scene", "30"]) == 0 and f"wrote {default}\n" in capsys.readouterr().out
+    assert main(base + ["--train-per-scene", "5", "--unseen-per-scene", "4"]) == 0
+    other = tmp_path / "data" / f"{tiny_dir.name}-tiny-seed0-tr5-un4"
+    assert f"wrote {other}\n" in capsys.readouterr().out
+    assert {p.name: p.read_bytes() for p in default.iterdir()} == before
+    assert json.loads((other / "episodes.json").read_text())["config"]["train_per_scene"] == 5
+    assert len(json.loads((other / "R2R_train.json").read_text())) < len(json.loads((default / "R2R_train.json").read_text()))
+
+
 def test_make_episodes_train_instructions_names_its_folder_and_checks_its_number(tiny_dir, tmp_path, capsys):
     import json
 

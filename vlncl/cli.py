@@ -301,7 +301,7 @@ def cmd_merge_features(a: argparse.Namespace) -> int:
 
 
 def cmd_make_episodes(a: argparse.Namespace) -> int:
-    from .config import data_path, get_preset, scenes_for
+    from .config import SIZE_TAGS, data_path, get_preset, scenes_for
     from .data.episodes import EpisodeConfig, make_episodes
 
     preset = get_preset(a.preset)
@@ -309,15 +309,18 @@ def cmd_make_episodes(a: argparse.Namespace) -> int:
         check_out_dir(a.out)
     scenes = Path(a.scenes) if a.scenes else scenes_for(preset, a.workdir, progress=not a.quiet)
     cfg = EpisodeConfig.for_preset(a.preset, seed=a.seed)
-    for name in ("train_per_scene", "val_seen_per_scene", "unseen_per_scene"):
+    sizes = {}  # the path counts that are not the preset's: they name the default folder
+    for name in SIZE_TAGS:
         if getattr(a, name) is not None:
+            if getattr(a, name) != getattr(cfg, name):
+                sizes[name] = getattr(a, name)
             setattr(cfg, name, getattr(a, name))
     if a.episode_version is not None:
         cfg.version = a.episode_version
     if a.train_instructions is not None:
         cfg.train_instructions_per_path = a.train_instructions
     out = Path(a.out) if a.out else data_path(a.workdir, Path(scenes).name, a.preset, a.seed, cfg.version,
-                                              cfg.train_instructions_per_path)
+                                              cfg.train_instructions_per_path, sizes)
     make_episodes(scenes, out, cfg, progress=not a.quiet)
     print(f"wrote {out}")
     return 0
@@ -776,11 +779,15 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Sample shortest-path episodes on every scene, generate three grounded instructions "
                                    "per path, and write DATA/R2R_<split>.json plus the train vocabulary.")
     e.add_argument("--scenes", help="scene-set folder (default: the preset's set, built if missing)")
-    e.add_argument("--out", help="output folder DATA (default: WORKDIR/data/<scenes>-<preset>-seed<N>)")
+    e.add_argument("--out", help="output folder DATA (default: WORKDIR/data/<scenes>-<preset>-seed<N>, then "
+                   "-e<version> from version 2 on and the tags of the options below)")
     e.add_argument("--seed", type=count(0), default=0, help="episode seed (default 0)")
-    e.add_argument("--train-per-scene", type=count(1), help="train paths per seen scene (default 60; tiny 30)")
-    e.add_argument("--val-seen-per-scene", type=count(1), help="val_seen paths per seen scene (default 12; tiny 8)")
-    e.add_argument("--unseen-per-scene", type=count(1), help="paths per val_unseen / test_unseen scene (default 40; tiny 20)")
+    e.add_argument("--train-per-scene", type=count(1), help="train paths per seen scene (default 60; tiny 30; "
+                   "another number adds -tr<N> to the default folder's name)")
+    e.add_argument("--val-seen-per-scene", type=count(1), help="val_seen paths per seen scene "
+                   "(default 12; tiny 8; another adds -vs<N>)")
+    e.add_argument("--unseen-per-scene", type=count(1), help="paths per val_unseen / "
+                   "test_unseen scene (default 40; tiny 20; another adds -un<N>)")
     e.add_argument("--train-instructions", type=count(1, 20), help="instructions per train path (default 3, as for "
                    "val and test): more is instruction augmentation, more true paraphrases of the same train paths; "
                    "every val and test episode stays the same; the default folder ends in -ti<N>")

@@ -62,15 +62,22 @@ def scenes_for(preset: Preset, workdir: str | Path, progress: bool = True, built
     return out
 
 
+# The short names of the path counts in a default episode folder's name, where they are not the preset's.
+SIZE_TAGS = {"train_per_scene": "tr", "val_seen_per_scene": "vs", "unseen_per_scene": "un"}
+
+
 def data_path(workdir: str | Path, scenes_name: str, preset: str, seed: int, version: int | None = None,
-              train_instructions: int = 0) -> Path:
+              train_instructions: int = 0, sizes: dict[str, int] | None = None) -> Path:
     """Default episode folder, keyed by the scene set, the preset, the seed and the episode version (default: the
-    preset's), and ``-ti<N>`` for N instructions per train path where that is set.
+    preset's); then ``-tr<N>``, ``-vs<N>`` and ``-un<N>`` for path counts per scene that are not the preset's
+    (``sizes``: the ``EpisodeConfig`` fields of ``SIZE_TAGS`` that differ), and ``-ti<N>`` for N instructions per
+    train path where that is set. So episodes made with other counts never replace the preset's folder.
 
     Version 1 episodes keep the unversioned name they had before episodes were versioned.
     """
     version = get_preset(preset).episode_version if version is None else version
-    tag = ("" if version == 1 else f"-e{version}") + (f"-ti{train_instructions}" if train_instructions else "")
+    tag = ("" if version == 1 else f"-e{version}") + "".join(f"-{t}{sizes[k]}" for k, t in SIZE_TAGS.items() if k in (sizes or {}))
+    tag += f"-ti{train_instructions}" if train_instructions else ""
     return Path(workdir) / "data" / f"{scenes_name}-{preset}-seed{seed}{tag}"
 
 
