@@ -125,7 +125,9 @@ BASE_AGENT = ["results/base-agent/default-v5-e5.json", "results/base-agent/defau
               "results/base-agent/default-v5-e5-ema0.995-goal1-here-seeds01-raw.json",
               "results/base-agent/default-v5-e5-ema0.995-goal1-here-seeds01.json",
               "results/base-agent/default-v5-e5-ema0.995-goal1-here-seeds012-raw.json",
-              "results/base-agent/default-v5-e5-ema0.995-goal1-here-seeds012.json"]
+              "results/base-agent/default-v5-e5-ema0.995-goal1-here-seeds012.json",
+              "results/base-agent/default-v5-e5-ema0.995-goal1-here-progress1-raw.json",
+              "results/base-agent/default-v5-e5-ema0.995-goal1-here-progress1.json"]
 
 
 @pytest.mark.parametrize("path", BASE_AGENT)
@@ -222,8 +224,15 @@ GOAL_FILES = ["default-v5-e5-ema0.995-raw", "default-v5-e5-ema0.995", "default-v
               "default-v5-e5-ema0.995-goal1"]
 
 
+PROGRESS_TABLE = ("| val_unseen SR (val_seen), seed 0, 1800 iterations | goal + stop_here, raw | goal + stop_here, average "
+                  "| + progress, raw | + progress, average |")
+PROGRESS_FILES = ["default-v5-e5-ema0.995-goal1-here-raw", "default-v5-e5-ema0.995-goal1-here",
+                  "default-v5-e5-ema0.995-goal1-here-progress1-raw", "default-v5-e5-ema0.995-goal1-here-progress1"]
+
+
 @pytest.mark.parametrize("header, files, iterations", [(AVERAGE_TABLE, AVERAGE_FILES, [900, 900, 1800, 1800]),
-                                                        (GOAL_TABLE, GOAL_FILES, [1800] * 4)])
+                                                        (GOAL_TABLE, GOAL_FILES, [1800] * 4),
+                                                        (PROGRESS_TABLE, PROGRESS_FILES, [1800] * 4)])
 def test_the_readme_weight_average_tables_are_the_committed_evaluations(header, files, iterations):
     import json
 
