@@ -14,6 +14,9 @@ they print).
 own: ``train-base --seed N`` makes and trains on episodes of seed N (``DATA`` ends in ``-seedN-e5``), whose
 vocabulary is not seed 0's.
 
+``train`` records the full agents' recipe; ``blind_train`` the blind agents' where it differs (a loss that only an
+instruction can satisfy, such as ``weights.stop_contrast``, is left out of the blind agent's recipe).
+
 ``--weights train_model`` evaluates the raw weights of checkpoints trained with a weight average (``train.ema``):
 their ``model`` is the average, their ``train_model`` the last iterate. Both come from one training run, so the
 two evaluations are a paired comparison of the average against the weights it was made from.
@@ -147,6 +150,7 @@ def main() -> int:
                                         **{sp: evaluate(what, sp, a, seed, Path(d), data) for sp in SPLITS}}
             agents["random"][str(seed)] = {sp: evaluate("random", sp, a, seed, Path(d), data) for sp in SPLITS}
             recipe = {k: v for k, v in st["full"]["train_config"].items() if k not in ("seed", "blind")}
+            blind_recipe = {k: v for k, v in st["blind"]["train_config"].items() if k not in ("seed", "blind")}
             print(f"seed {seed}: full {agents['full'][str(seed)]['val_unseen']['metrics']['sr']:.1f}, blind "
                   f"{agents['blind'][str(seed)]['val_unseen']['metrics']['sr']:.1f} SR on val_unseen", flush=True)
     sets = json.loads((Path(a.scenes) / "scene_set.json").read_text())
@@ -158,7 +162,7 @@ def main() -> int:
     doc = {"benchmark": sets["version"], "episode_version": versions.pop(), "preset": a.preset,
            "how": "python bench/base_agent_eval.py (vlncl evaluate --checkpoint {full|blind|random} --split "
                   "{val_seen,val_unseen}, every instruction)",
-           "train": recipe, "weights": a.weights, "agents": agents, "full_over_blind_val_unseen": {s: round(r, 4) for s, r in ratios.items()}}
+           "train": recipe, **({"blind_train": blind_recipe} if blind_recipe != recipe else {}), "weights": a.weights, "agents": agents, "full_over_blind_val_unseen": {s: round(r, 4) for s, r in ratios.items()}}
     atomic_write_json(Path(a.out), doc)
     from vlncl.report import base_agent_table, walk_table
 

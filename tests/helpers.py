@@ -36,3 +36,23 @@ def two_rooms_mesh(up: str = "z"):
     if up == "y":
         m.apply_transform(trimesh.transformations.rotation_matrix(-np.pi / 2, [1, 0, 0]))
     return m
+
+
+def tiny_rollout_setup(cl_inputs, n: int, **heads):
+    """The env, a batcher, the first ``n`` train episodes with their geodesics, and a small navigator in eval mode
+    (seeded; ``heads``: ModelConfig switches such as ``progress_monitor=True``) for rollout-level tests."""
+    import torch
+
+    from vlncl.agent.model import ModelConfig, Navigator
+    from vlncl.agent.pipeline import build_env
+    from vlncl.agent.rollout import Batcher
+    from vlncl.data.r2r import load_episodes
+    from vlncl.metrics import Geodesic
+
+    env = build_env(cl_inputs)
+    eps = load_episodes(cl_inputs.data / "R2R_train.json", env.graphs)[:n]
+    dists = {e["scan"]: Geodesic(env.graphs[e["scan"]]) for e in eps}
+    torch.manual_seed(0)
+    model = Navigator(ModelConfig(vocab_size=50, feat_dim=env.obs.dim, hidden=32, heads=4, text_layers=1,
+                                  cross_layers=1, **heads)).eval()
+    return env, Batcher(env, env.obs.dim), eps, dists, model

@@ -8,23 +8,16 @@ import numpy as np
 import pytest
 import torch
 
+from helpers import tiny_rollout_setup
 from vlncl.agent.model import ModelConfig, Navigator
-from vlncl.agent.pipeline import build_env, train_base
-from vlncl.agent.rollout import Batcher, LossWeights, rollout
+from vlncl.agent.pipeline import train_base
+from vlncl.agent.rollout import LossWeights, rollout
 from vlncl.agent.trainer import load_checkpoint
-from vlncl.data.r2r import load_episodes
 from vlncl.errors import VlnclError
-from vlncl.metrics import Geodesic
 
 
 def _setup(cl_inputs, n: int):
-    env = build_env(cl_inputs)
-    eps = load_episodes(cl_inputs.data / "R2R_train.json", env.graphs)[:n]
-    dists = {e["scan"]: Geodesic(env.graphs[e["scan"]]) for e in eps}
-    torch.manual_seed(0)
-    model = Navigator(ModelConfig(vocab_size=50, feat_dim=env.obs.dim, hidden=32, heads=4, text_layers=1,
-                                  cross_layers=1, progress_monitor=True)).eval()
-    return env, Batcher(env, env.obs.dim), eps, dists, model
+    return tiny_rollout_setup(cl_inputs, n, progress_monitor=True)
 
 
 def test_the_loss_is_the_squared_error_of_the_progress_along_the_teachers_path(cl_inputs):
@@ -86,10 +79,12 @@ def test_it_trains_and_checkpoints_record_it_only_when_on(cl_inputs, tmp_path):
         train_base(cl_inputs, "tiny", prog, iterations=21, progress=False, sets=quick)
 
 
-def test_the_head_is_not_settable_by_hand(cl_inputs, tmp_path, capsys):
+@pytest.mark.parametrize("head", ["progress_monitor", "match_head"])
+def test_the_head_is_not_settable_by_hand(cl_inputs, tmp_path, capsys, head):
+    """The heads of weights.progress and weights.match (tests/agent/test_match_loss.py) follow their weights."""
     from vlncl.cli import main
 
     rc = main(["train-base", "--preset", "tiny", "--scenes", str(cl_inputs.scenes), "--data", str(cl_inputs.data),
                "--features", str(cl_inputs.features), "--out", str(tmp_path / "m.pt"), "--set",
-               "model.progress_monitor=true", "-q"])
-    assert rc == 2 and "--set model.progress_monitor: is not a setting" in capsys.readouterr().err
+               f"model.{head}=true", "-q"])
+    assert rc == 2 and f"--set model.{head}: is not a setting" in capsys.readouterr().err

@@ -62,6 +62,10 @@ class ModelConfig:
     # A progress monitor (the Self-Monitoring agent, Ma et al. 2019): a head on the global token that
     # estimates how much of the way to the goal has been walked. Set by the run from weights.progress, not by hand.
     progress_monitor: bool = False
+    # An instruction-trajectory matching head (the matching task of AuxRN, Zhu et al. 2020, and HAMT's ITM):
+    # from the global token at the end of the teacher's path, is this the instruction of the path walked? Set by
+    # the run from weights.match, not by hand.
+    match_head: bool = False
 
 
 def config_problems(cfg: ModelConfig, max_actions: int | None = None) -> list[str]:
@@ -253,6 +257,8 @@ class Navigator(nn.Module):
             self.attr_head = nn.Linear(h, cfg.attr_dim)
         if cfg.progress_monitor:  # made last, so that every other weight draws the initial values it draws without it
             self.progress_head = nn.Linear(h, 1)
+        if cfg.match_head:  # after it, for the same reason
+            self.match_head = nn.Linear(h, 1)
         self.register_buffer("grid", grid_centres(cfg), persistent=False)
 
     def feature_mask(self, batch: int, generator: torch.Generator | None = None) -> torch.Tensor | None:
@@ -331,7 +337,8 @@ class Navigator(nn.Module):
             ``target_logits`` (N, grid*grid);
             ``attr_logits`` (N, C, attr_dim), when the model has the candidate-attribute head;
             ``goal_attr_logits`` (N, attr_dim), the same head on the global token, when ``p["goal_attr"]``;
-            ``progress`` (N,) in (-1, 1), the progress monitor's estimate, when the model has it.
+            ``progress`` (N,) in (-1, 1), the progress monitor's estimate, when the model has it;
+            ``match`` (N,), the logit that the instruction is the walked path's, when the model has the matching head.
         """
         t = text.take(p.get("rows"))
         N = t.sent.shape[0]
@@ -374,4 +381,6 @@ class Navigator(nn.Module):
                 out["goal_attr_logits"] = self.attr_head(g)
         if self.cfg.progress_monitor:
             out["progress"] = torch.tanh(self.progress_head(g)).squeeze(-1)
+        if self.cfg.match_head:
+            out["match"] = self.match_head(g).squeeze(-1)
         return out

@@ -272,7 +272,7 @@ def split_overrides(sets: dict) -> tuple[dict, dict, dict]:
 
     from ..values import check_setting
 
-    derived = {"vocab_size", "feat_dim", "seed", "blind", "weights", "attr_dim", "progress_monitor"}
+    derived = {"vocab_size", "feat_dim", "seed", "blind", "weights", "attr_dim", "progress_monitor", "match_head"}
     classes = (("model", ModelConfig), ("train", TrainConfig), ("weights", LossWeights))
     known = {g: [f.name for f in fields(c) if f.name not in derived] for g, c in classes}
     defaults = {g: {f.name: f.default for f in fields(c) if f.name not in derived} for g, c in classes}
@@ -336,7 +336,8 @@ def train_base(inp: Inputs, preset: str, out: Path, seed: int = 0, blind: bool =
         mcfg = ModelConfig(vocab_size=len(tok), feat_dim=env.obs.dim or 1280,
                            **{**sizes["model"], **m_set, **({"frame": frame} if frame else {}),
                               **({"attr_dim": len(ATTRIBUTES)} if tcfg.weights.attr > 0 or tcfg.weights.goal > 0 else {}),
-                              **({"progress_monitor": True} if tcfg.weights.progress > 0 else {})})
+                              **({"progress_monitor": True} if tcfg.weights.progress > 0 else {}),
+                              **({"match_head": True} if tcfg.weights.match > 0 else {})})
     except (TypeError, ValueError) as e:
         raise VlnclError(f"train-base settings: {e}") from None
     from .model import config_problems

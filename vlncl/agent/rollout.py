@@ -27,7 +27,17 @@ paper is silent are marked):
 * P, the progress monitor (optional; the Self-Monitoring agent, Ma et al. 2019):
   the squared error of the global token's estimate of the progress made,
   1 - d(here, goal) / d(start, goal) in geodesic metres, at every
-  teacher-forced step.
+  teacher-forced step;
+* M, instruction-trajectory matching (optional; the matching task of AuxRN,
+  Zhu et al. 2020, and HAMT's ITM, Chen et al. 2021): at the last decision of
+  the teacher-forced path, the global token's logit that the instruction is
+  the walked path's, as a binary cross-entropy against the same decision read
+  with another episode's instruction (the next agent of the batch whose path
+  differs);
+* S, the counterfactual stop (optional; our choice): at the same decision, read
+  with that other instruction, -log(1 - p(stop)): here is the goal of the
+  episode's own instruction, not of another path's, so the stop must come from
+  the instruction and not from the place alone.
 """
 
 from __future__ import annotations
@@ -49,7 +59,8 @@ ANGLE = math.pi / 6
 @dataclass
 class LossWeights:
     """L = il * IL + rl * RL + ht * HT + target * T (+ attr * A, the candidate-attribute auxiliary loss,
-    + goal * G, the goal-attribute auxiliary loss, + progress * P, the progress monitor)."""
+    + goal * G, the goal-attribute auxiliary loss, + progress * P, the progress monitor, + match * M,
+    instruction-trajectory matching, + stop_contrast * S, the counterfactual stop)."""
 
     il: float = 1.0
     rl: float = 0.5
@@ -64,6 +75,14 @@ class LossWeights:
     # 1 - d(here, goal) / d(start, goal). The instruction says how long the way is; the instruction-blind agent
     # knows only how far it has come.
     progress: float = 0.0
+    # > 0: instruction-trajectory matching (AuxRN's matching task, HAMT's ITM): at the teacher's last decision,
+    # tell the episode's own instruction from another path's. Blank instructions are all alike, so the
+    # instruction-blind agent gets no signal from it.
+    match: float = 0.0
+    # > 0: the counterfactual stop: at the teacher's last decision (the goal, where IL teaches the stop), read with
+    # another path's instruction, -log(1 - p(stop)). An instruction-blind agent reads the same blank either way, so
+    # for it this only contradicts IL: its baseline is trained without it, as word dropout has no words to drop there.
+    stop_contrast: float = 0.0
 
 
 @dataclass
@@ -294,14 +313,19 @@ class _Rollout:
             self.records += 1
         return out
 
-    def forward(self, decs: list[Decision]) -> tuple[dict, int, int]:
-        """Score a list of decisions in one call of the model; returns (outputs, C, H)."""
-        a = self.batcher.collate(decs, self.attributes, self.model.cfg.stop_here)
+    def forward(self, decs: list[Decision], text_rows: list[int] | None = None) -> tuple[dict, int, int]:
+        """Score a list of decisions in one call of the model; returns (outputs, C, H).
+
+        ``text_rows``: per decision, whose instruction it reads (default: its own agent's). A call with them
+        reads decisions already scored, so it adds no panorama tokens and no teachers' targets.
+        """
+        a = self.batcher.collate(decs, self.attributes and text_rows is None, self.model.cfg.stop_here)
         t = lambda x: torch.from_numpy(x).to(self.dev)  # noqa: E731
         rows = t(a["rows"])
         m = self.model
         view_img, pano_now = self.images(decs, rows)
-        self.panos.append(pano_now)
+        if text_rows is None:
+            self.panos.append(pano_now)
         h = view_img.shape[-1]
         pano = torch.cat(self.panos + [view_img.new_zeros(1, h)])  # the last row pads
         hr = t(a["hist_rec"])
@@ -309,15 +333,18 @@ class _Rollout:
         hist_img = pano.index_select(0, hr.reshape(-1)).view(*hr.shape, h)  # index_select: a deterministic backward
         cv = t(a["cand_view"])
         cand_img = view_img.gather(1, cv[..., None].expand(-1, -1, h))
-        same = len(decs) == self.B and bool((a["rows"] == np.arange(self.B)).all())
-        parts = {"rows": None if same else rows, "view_img": view_img, "cand_img": cand_img, "hist_img": hist_img,
+        read = a["rows"] if text_rows is None else np.asarray(text_rows, dtype=a["rows"].dtype)
+        same = len(decs) == self.B and bool((read == np.arange(self.B)).all())
+        parts = {"rows": None if same else t(read), "view_img": view_img, "cand_img": cand_img, "hist_img": hist_img,
                  **{k: t(a[k]) for k in ("view_angles", "cand_angles", "cand_mask", "hist_angles", "hist_steps", "hist_xy",
                                          "hist_mask", "hist_adj", "hist_action_mask")},
                  **({"hist_here": t(a["hist_here"])} if "hist_here" in a else {}),
-                 **({"goal_attr": True} if self.goal else {})}
+                 **({"goal_attr": True} if self.goal and text_rows is None else {})}
         out = m.decide(self.text, parts)
         if torch.isnan(out["logits"]).any():
             raise FloatingPointError("nan in the action logits")
+        if text_rows is not None:
+            return out, a["cand_mask"].shape[1], a["hist_mask"].shape[1]
         if "cand_attr" in a:
             out["cand_attr"], out["cand_mask"] = t(a["cand_attr"]), parts["cand_mask"]
         if self.goal:
@@ -353,6 +380,43 @@ class _Rollout:
         dist, goal = self.dists[d.scan], self.goals[d.agent]
         whole = dist(self.states[d.agent].trajectory[0], goal)
         return 1.0 - dist(d.viewpoint, goal) / whole if whole > 0 else 1.0
+
+    def contrast(self, decs: list[Decision], paths: list[tuple]) -> tuple[list[Decision], list[Decision], list[int]]:
+        """Each agent's last teacher-forced decision where the teacher stops (its goal), and the pairs of such a decision with another
+        episode's instruction: the next agent of the batch, in order, whose path (scan and viewpoints) differs and
+        whose goal is not within 3 m of this one (none when no agent qualifies)."""
+        last: dict[int, Decision] = {}
+        for d in decs:  # in step order: the last one kept is the agent's last decision
+            last[d.agent] = d
+        finals = [last[b] for b in sorted(last) if last[b].teacher == 0]  # the teacher stops there: the goal
+        neg_decs, neg_rows = [], []
+        for i, d in enumerate(finals):
+            for k in range(1, len(finals)):
+                other = finals[(i + k) % len(finals)].agent
+                if paths[other] == paths[d.agent]:
+                    continue
+                if paths[other][0] == d.scan and self.dists[d.scan](d.viewpoint, self.goals[other]) < 3.0:
+                    continue
+                neg_decs.append(d)
+                neg_rows.append(other)
+                break
+        return finals, neg_decs, neg_rows
+
+    def match_loss(self, finals: list[Decision], neg_decs: list[Decision], neg_rows: list[int]) -> torch.Tensor:
+        """Instruction-trajectory matching: each final decision read with its own instruction (label 1) and its
+        negatives with the other instruction (label 0), in one call of the model; the mean binary cross-entropy
+        of the ``match`` logits."""
+        out, _, _ = self.forward(finals + neg_decs, [d.agent for d in finals] + neg_rows)
+        labels = torch.cat([torch.ones(len(finals)), torch.zeros(len(neg_decs))]).to(out["match"])
+        return F.binary_cross_entropy_with_logits(out["match"], labels)
+
+    def stop_contrast_loss(self, neg_decs: list[Decision], neg_rows: list[int]) -> torch.Tensor:
+        """The counterfactual stop: the mean over the negatives of -log(1 - p(stop)), p from the softmax over
+        [stop, candidates, visited nodes] of the decision read with the other instruction (0 without negatives)."""
+        if not neg_decs:
+            return torch.zeros((), device=self.dev)
+        logits = self.forward(neg_decs, neg_rows)[0]["logits"]
+        return (torch.logsumexp(logits, -1) - torch.logsumexp(logits[:, 1:], -1)).mean()
 
     def teacher_targets(self, decs: list[Decision], C: int) -> torch.Tensor:
         """The teacher's action of each decision, in the padded layout [stop, C candidates, history]."""
@@ -475,6 +539,8 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
     aux = mode == "teacher" and w.attr > 0 and batcher.attributes is not None
     goal_aux = mode == "teacher" and w.goal > 0 and batcher.attributes is not None
     prog_aux = mode == "teacher" and w.progress > 0 and getattr(model.cfg, "progress_monitor", False)
+    match_aux = mode == "teacher" and w.match > 0 and getattr(model.cfg, "match_head", False)
+    stop_aux = mode == "teacher" and w.stop_contrast > 0
     run = _Rollout(model, batcher, states, text, fmask, frames, goals, dists, teach, memo, aux, goal_aux, prog_aux)
     cells = None
     if teach:
@@ -501,6 +567,12 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
             per_rec.append((*run.losses(out, part, C, cells), part))
             if collect:
                 steps_out += run.step_logits(out, part, C, H)
+        if (match_aux or stop_aux) and decs:
+            finals, neg_decs, neg_rows = run.contrast(decs, [(e["scan"], tuple(e["path"])) for e in episodes])
+            if match_aux:
+                M = run.match_loss(finals, neg_decs, neg_rows)
+            if stop_aux:
+                S = run.stop_contrast_loss(neg_decs, neg_rows)
     else:
         for step in range(env.max_actions):
             now = run.decisions(step)
@@ -576,7 +648,9 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
         result["loss"] = w.rl * IL + w.ht * HT + w.target * T
     else:
         result["losses"] = {"il": IL, "ht": HT, "target": T, **({"attr": A} if aux else {}),
-                            **({"goal": G} if goal_aux else {}), **({"progress": P} if prog_aux else {})}
+                            **({"goal": G} if goal_aux else {}), **({"progress": P} if prog_aux else {}),
+                            **({"match": M} if match_aux and per_rec else {}),
+                            **({"stop_contrast": S} if stop_aux and per_rec else {})}
         result["loss"] = w.il * IL + w.ht * HT + w.target * T
         if aux:
             result["loss"] = result["loss"] + w.attr * A
@@ -584,4 +658,8 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
             result["loss"] = result["loss"] + w.goal * G
         if prog_aux:
             result["loss"] = result["loss"] + w.progress * P
+        if match_aux and per_rec:
+            result["loss"] = result["loss"] + w.match * M
+        if stop_aux and per_rec:
+            result["loss"] = result["loss"] + w.stop_contrast * S
     return result

@@ -113,8 +113,8 @@ def _weights(model) -> dict:
 # they are on, so a checkpoint of the frozen recipe has the bytes it had before they existed (the final runs
 # name their base agent by sha256).
 LATER_TRAIN_FIELDS = {"ema": 0.0}
-LATER_WEIGHT_FIELDS = {"goal": 0.0, "progress": 0.0}
-LATER_MODEL_FIELDS = {"stop_here": False, "progress_monitor": False}
+LATER_WEIGHT_FIELDS = {"goal": 0.0, "progress": 0.0, "match": 0.0, "stop_contrast": 0.0}
+LATER_MODEL_FIELDS = {"stop_here": False, "progress_monitor": False, "match_head": False}
 
 
 def recorded_model_config(mcfg: ModelConfig) -> dict:
