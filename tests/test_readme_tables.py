@@ -127,7 +127,9 @@ BASE_AGENT = ["results/base-agent/default-v5-e5.json", "results/base-agent/defau
               "results/base-agent/default-v5-e5-ema0.995-goal1-here-seeds012-raw.json",
               "results/base-agent/default-v5-e5-ema0.995-goal1-here-seeds012.json",
               "results/base-agent/default-v5-e5-ema0.995-goal1-here-progress1-raw.json",
-              "results/base-agent/default-v5-e5-ema0.995-goal1-here-progress1.json"]
+              "results/base-agent/default-v5-e5-ema0.995-goal1-here-progress1.json",
+              "results/base-agent/default-v5-e5-ema0.995-goal1-here-sc0.5-raw.json",
+              "results/base-agent/default-v5-e5-ema0.995-goal1-here-sc0.5.json"]
 
 
 @pytest.mark.parametrize("path", BASE_AGENT)
@@ -230,9 +232,16 @@ PROGRESS_FILES = ["default-v5-e5-ema0.995-goal1-here-raw", "default-v5-e5-ema0.9
                   "default-v5-e5-ema0.995-goal1-here-progress1-raw", "default-v5-e5-ema0.995-goal1-here-progress1"]
 
 
+STOP_CONTRAST_TABLE = ("| val_unseen SR (val_seen), seed 0, 1800 iterations | goal + stop_here, raw | goal + stop_here, "
+                       "average | + counterfactual stop, raw | + counterfactual stop, average |")
+STOP_CONTRAST_FILES = ["default-v5-e5-ema0.995-goal1-here-raw", "default-v5-e5-ema0.995-goal1-here",
+                       "default-v5-e5-ema0.995-goal1-here-sc0.5-raw", "default-v5-e5-ema0.995-goal1-here-sc0.5"]
+
+
 @pytest.mark.parametrize("header, files, iterations", [(AVERAGE_TABLE, AVERAGE_FILES, [900, 900, 1800, 1800]),
                                                         (GOAL_TABLE, GOAL_FILES, [1800] * 4),
-                                                        (PROGRESS_TABLE, PROGRESS_FILES, [1800] * 4)])
+                                                        (PROGRESS_TABLE, PROGRESS_FILES, [1800] * 4),
+                                                        (STOP_CONTRAST_TABLE, STOP_CONTRAST_FILES, [1800] * 4)])
 def test_the_readme_weight_average_tables_are_the_committed_evaluations(header, files, iterations):
     import json
 
@@ -280,3 +289,17 @@ def test_the_readme_stop_here_table_is_the_committed_evaluations():
     want["full over blind, mean SR of the seeds"] = [
         f"{sum(sr(d, 'full', s) for s in seeds) / sum(sr(d, 'blind', s) for s in seeds):.2f}x" for d in docs]
     assert rows == want
+
+
+def test_the_counterfactual_stops_blind_baseline_is_the_goal_and_stop_here_blind_agent_retrained():
+    """The README's claim: the counterfactual stop's blind baseline is the recipe without the term (recorded as
+    blind_train), the seed-0 blind agent of goal + stop_here trained again, whose val metrics are the committed ones."""
+    import json
+
+    for suffix in ("", "-raw"):
+        sc = json.loads((ROOT / f"results/base-agent/default-v5-e5-ema0.995-goal1-here-sc0.5{suffix}.json").read_text())
+        here = json.loads((ROOT / f"results/base-agent/default-v5-e5-ema0.995-goal1-here{suffix}.json").read_text())
+        assert sc["train"]["weights"]["stop_contrast"] == 0.5 and "stop_contrast" not in sc["blind_train"]["weights"]
+        assert sc["blind_train"] == here["train"]
+        for split in ("val_seen", "val_unseen"):
+            assert sc["agents"]["blind"]["0"][split]["metrics"] == here["agents"]["blind"]["0"][split]["metrics"]
