@@ -32,8 +32,8 @@ paper is silent are marked):
   Zhu et al. 2020, and HAMT's ITM, Chen et al. 2021): at the last decision of
   the teacher-forced path, the global token's logit that the instruction is
   the walked path's, as a binary cross-entropy against the same decision read
-  with another episode's instruction (the next agent of the batch whose path
-  differs);
+  with another episode's instruction (the next agent of the batch whose goal
+  is in another house or at least 3 m away);
 * S, the counterfactual stop (optional; our choice): at the same decision, read
   with that other instruction, -log(1 - p(stop)): here is the goal of the
   episode's own instruction, not of another path's, so the stop must come from
@@ -381,10 +381,10 @@ class _Rollout:
         whole = dist(self.states[d.agent].trajectory[0], goal)
         return 1.0 - dist(d.viewpoint, goal) / whole if whole > 0 else 1.0
 
-    def contrast(self, decs: list[Decision], paths: list[tuple]) -> tuple[list[Decision], list[Decision], list[int]]:
-        """Each agent's last teacher-forced decision where the teacher stops (its goal), and the pairs of such a decision with another
-        episode's instruction: the next agent of the batch, in order, whose path (scan and viewpoints) differs and
-        whose goal is not within 3 m of this one (none when no agent qualifies)."""
+    def contrast(self, decs: list[Decision]) -> tuple[list[Decision], list[Decision], list[int]]:
+        """Each agent's last teacher-forced decision where the teacher stops (its goal), and the pairs of such a
+        decision with another episode's instruction: the next agent of the batch, in order, whose goal is in another
+        house or at least 3 m from this one (none when no agent qualifies; an agent on the same path never does)."""
         last: dict[int, Decision] = {}
         for d in decs:  # in step order: the last one kept is the agent's last decision
             last[d.agent] = d
@@ -393,13 +393,10 @@ class _Rollout:
         for i, d in enumerate(finals):
             for k in range(1, len(finals)):
                 other = finals[(i + k) % len(finals)].agent
-                if paths[other] == paths[d.agent]:
-                    continue
-                if paths[other][0] == d.scan and self.dists[d.scan](d.viewpoint, self.goals[other]) < 3.0:
-                    continue
-                neg_decs.append(d)
-                neg_rows.append(other)
-                break
+                if self.states[other].scan != d.scan or self.dists[d.scan](d.viewpoint, self.goals[other]) >= 3.0:
+                    neg_decs.append(d)
+                    neg_rows.append(other)
+                    break
         return finals, neg_decs, neg_rows
 
     def match_loss(self, finals: list[Decision], neg_decs: list[Decision], neg_rows: list[int]) -> torch.Tensor:
@@ -568,7 +565,7 @@ def rollout(model, env: NavEnv, batcher: Batcher, episodes: list[dict], tokens: 
             if collect:
                 steps_out += run.step_logits(out, part, C, H)
         if (match_aux or stop_aux) and decs:
-            finals, neg_decs, neg_rows = run.contrast(decs, [(e["scan"], tuple(e["path"])) for e in episodes])
+            finals, neg_decs, neg_rows = run.contrast(decs)
             if match_aux:
                 M = run.match_loss(finals, neg_decs, neg_rows)
             if stop_aux:
